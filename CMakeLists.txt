@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.20)
+project(sphlua VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release unless the user asks otherwise: SPH runs are useless in Debug.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SPHLUA_OPENMP "Use OpenMP threads when available" ON)
+option(SPHLUA_WERROR "Treat warnings as errors" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports false positives inside Eigen's fixed-size expression
+  # templates (maybe-uninitialized, dangling-pointer on temporaries).
+  add_compile_options(-Wno-maybe-uninitialized -Wno-dangling-pointer)
+endif()
+if(SPHLUA_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+if(SPHLUA_OPENMP)
+  find_package(OpenMP)
+endif()
+
+add_subdirectory(engine)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lua/CMakeLists.txt)
+  add_subdirectory(lua)
+endif()
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

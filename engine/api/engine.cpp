@@ -1,0 +1,506 @@
+#include "api/engine.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "io/progress.hpp"
+#include "io/series_csv.hpp"
+#include "io/snapshot_writer.hpp"
+#include "kernels/cubic_spline.hpp"
+#include "neighbors/neighbour_pass.hpp"
+#include "physics/body_force_pass.hpp"
+#include "physics/constitutive_pass.hpp"
+#include "physics/continuity_pass.hpp"
+#include "physics/correction_pass.hpp"
+#include "physics/momentum_pass.hpp"
+#include "physics/work_pass.hpp"
+#include "pipeline/dispatch.hpp"
+
+namespace sphlua {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+const char* eos_name(EosKind k) { return k == EosKind::Linear ? "linear" : "Mie-Grueneisen"; }
+const char* strength_name(StrengthKind k) {
+  switch (k) {
+    case StrengthKind::None: return "none (hydrodynamic)";
+    case StrengthKind::Elastic: return "elastic";
+    case StrengthKind::VonMises: return "von Mises perfectly plastic";
+  }
+  return "?";
+}
+}  // namespace
+
+template <int D>
+Engine<D>::Engine(SceneSpec scene) : scene_(std::move(scene)) {
+  build_particles();
+  build_pipeline();
+  const int nb = static_cast<int>(scene_.bodies.size());
+  body_pair_force_.assign(nb * nb, Vec::Zero());
+  contact_closed_.assign(nb * nb, 0);
+  ctx_ = std::make_unique<StepContext<D>>(StepContext<D>{P_, pairs_, active_, body_force_, body_pair_force_, contact_closed_, pair_pi_, 0.0});
+  ctx_->bodies = nb;
+  getters_ = scalar_fields(P_);
+  for (const auto& f : scene_.output.fields)
+    if (!getters_.count(f) && f != "x" && f != "v" && f != "a" && f != "S" && f != "a_av")
+      throw SceneError("output.fields", "unknown or unavailable output field '" + f + "'");
+}
+
+template <int D>
+Engine<D>::~Engine() = default;
+
+template <int D>
+void Engine<D>::build_particles() {
+  std::size_t n = 0;
+  for (const auto& b : scene_.bodies) n += b.x.size();
+  FieldSet fs;
+  for (const auto& b : scene_.bodies)
+    if (scene_.materials[b.material].strength.kind != StrengthKind::None) fs.strength = true;
+  fs.viscosity = scene_.viscosity.enabled;
+  fs.correction = fs.viscosity && scene_.correction.kind != CorrectionKind::Off;
+  P_.allocate(n, fs);
+  body_force_.assign(scene_.bodies.size(), Vec::Zero());
+
+  std::size_t k = 0;
+  body_begin_.push_back(0);
+  for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
+    const auto& body = scene_.bodies[b];
+    const auto& mat = scene_.materials[body.material];
+    const Real vol = std::pow(body.dx, D);
+    for (std::size_t q = 0; q < body.x.size(); ++q, ++k) {
+      for (int d = 0; d < D; ++d) { P_.x[k][d] = body.x[q][d]; P_.v[k][d] = body.v[q][d]; }
+      P_.rho[k] = mat.rho0;
+      P_.rho0[k] = mat.rho0;
+      P_.m[k] = mat.rho0 * vol;
+      P_.h[k] = scene_.hdx * body.dx;
+      P_.body[k] = static_cast<int>(b);
+      P_.material[k] = body.material;
+      P_.fixed[k] = body.fixed ? 1 : 0;
+    }
+    body_begin_.push_back(k);
+  }
+}
+
+template <int D>
+void Engine<D>::build_pipeline() {
+  using K = CubicSpline<D>;
+  const bool strength = P_.fields.strength;
+  const bool av = scene_.viscosity.enabled;
+  const bool multibody = scene_.bodies.size() > 1;
+  const bool contact = multibody && scene_.contact == ContactMode::CompressionOnly;
+  const bool correction = P_.fields.correction;
+  using PassPtr = std::unique_ptr<Pass<D>>;
+
+  pipe_.add(dispatch_bools([&]<bool A, bool C>() -> PassPtr {
+    return std::make_unique<WorkPass<D, A, C>>();
+  }, av, contact));
+  pipe_.add(std::make_unique<NeighbourPass<D, K>>());
+  pipe_.add(dispatch_bools([&]<bool S, bool C>() -> PassPtr {
+    return std::make_unique<ContinuityPass<D, S, C>>(scene_.hdx);
+  }, strength, contact));
+
+  // Point passes: one per material, each with its model as a template argument.
+  for (std::size_t mi = 0; mi < scene_.materials.size(); ++mi) {
+    const auto& mat = scene_.materials[mi];
+    std::vector<int> idx;
+    for (std::size_t i = 0; i < P_.size(); ++i)
+      if (P_.material[i] == static_cast<int>(mi)) idx.push_back(static_cast<int>(i));
+    if (idx.empty()) continue;
+    const Real mu = mat.strength.kind == StrengthKind::None ? 0.0 : mat.strength.mu;
+    if (mat.strength.kind == StrengthKind::Elastic)
+      pipe_.add(std::make_unique<StrengthPass<D, false>>(mat.name, mu, 0.0, idx));
+    else if (mat.strength.kind == StrengthKind::VonMises)
+      pipe_.add(std::make_unique<StrengthPass<D, true>>(mat.name, mu, mat.strength.yield, idx));
+    std::visit([&](const auto& eos) {
+      using E = std::decay_t<decltype(eos)>;
+      pipe_.add(std::make_unique<EosPass<D, E>>(mat.name, eos, mu, idx, eos_name(mat.eos.kind)));
+    }, make_eos(mat));
+  }
+
+  const ViscosityParams vp{scene_.viscosity.alpha, scene_.viscosity.beta, scene_.viscosity.eta};
+  pipe_.add(dispatch_bools([&]<bool A, bool S, bool C, bool M>() -> PassPtr {
+    return std::make_unique<MomentumPass<D, A, S, C, M>>(vp);
+  }, av, strength, contact, multibody));
+
+  Vec g;
+  for (int d = 0; d < D; ++d) g[d] = scene_.gravity[d];
+  if (g.squaredNorm() > 0) pipe_.add(std::make_unique<BodyForcePass<D>>(g));
+
+  if (correction)
+    pipe_.add(dispatch_bools([&]<bool C>() -> PassPtr {
+      return std::make_unique<ShawReidCorrectionPass<D, K, C>>(scene_.correction.lambda);
+    }, contact));
+  else if (scene_.correction.kind != CorrectionKind::Off)
+    notes_.push_back("correction requested but viscosity is off: there is no AV to correct, no correction pass");
+  if (multibody && !contact)
+    notes_.push_back("contact = continuum: bodies interact as one continuum and can stick in tension");
+}
+
+template <int D>
+std::vector<std::string> Engine<D>::passes() const {
+  std::vector<std::string> out;
+  for (Stage s : {Stage::Work, Stage::Neighbours, Stage::Pair1, Stage::Constitutive, Stage::Eos, Stage::Pair2, Stage::Correction})
+    for (const auto& p : pipe_.passes())
+      if (p->stage() == s) out.push_back(p->name());
+  return out;
+}
+
+template <int D>
+std::string Engine<D>::describe() const {
+  std::ostringstream o;
+  o << "scene: dim " << D << ", " << P_.size() << " particles, kernel cubic spline, hdx " << scene_.hdx << ", ";
+  if (scene_.dt > 0) o << "fixed dt " << scene_.dt;
+  else o << "CFL " << scene_.cfl;
+  o << ", t_end " << scene_.t_end << "\n";
+  o << "bodies:\n";
+  for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
+    const auto& body = scene_.bodies[b];
+    o << "  " << body.name << ": " << body.x.size() << " particles, material "
+      << scene_.materials[body.material].name << ", dx " << body.dx << (body.fixed ? ", fixed" : "") << "\n";
+  }
+  o << "materials:\n";
+  for (const auto& m : scene_.materials) {
+    o << "  " << m.name << ": rho0 " << m.rho0 << ", EOS " << eos_name(m.eos.kind);
+    if (m.eos.kind == EosKind::Linear) o << " (K " << m.eos.K << ")";
+    else o << " (C " << m.eos.C << ", S " << m.eos.S << ", Gamma " << m.eos.Gamma << ", tension "
+           << (m.eos.tension == MgTension::Linear ? "linear" : "cubic") << ")";
+    o << ", strength " << strength_name(m.strength.kind);
+    if (m.strength.kind != StrengthKind::None) o << " (mu " << m.strength.mu;
+    if (m.strength.kind == StrengthKind::VonMises) o << ", yield " << m.strength.yield;
+    if (m.strength.kind != StrengthKind::None) o << ")";
+    o << "\n";
+  }
+  o << "viscosity: ";
+  if (scene_.viscosity.enabled)
+    o << "Monaghan, alpha " << scene_.viscosity.alpha << ", beta " << scene_.viscosity.beta << ", eta "
+      << scene_.viscosity.eta << "\n";
+  else o << "off\n";
+  o << "correction: " << (P_.fields.correction ? "shaw-reid" : "off") << "\n";
+  o << "contact: "
+    << (scene_.contact == ContactMode::CompressionOnly ? "compression-only" : "continuum")
+    << (scene_.bodies.size() > 1 ? "" : " (one body: no inter-body pairs)") << "\n";
+  o << "pipeline (per step, in order):\n";
+  for (Stage s : {Stage::Work, Stage::Neighbours, Stage::Pair1, Stage::Constitutive, Stage::Eos, Stage::Pair2, Stage::Correction})
+    for (const auto& p : pipe_.passes())
+      if (p->stage() == s) o << "  [" << stage_name(s) << "] " << p->name() << ": " << p->terms() << "\n";
+  o << "fields:";
+  for (const auto& f : P_.allocated()) o << " " << f;
+  o << "\n";
+  for (const auto& n : notes_) o << "note: " << n << "\n";
+  return o.str();
+}
+
+template <int D>
+void Engine<D>::add_hook(long every, StepHook hook) {
+  if (every < 1) throw SceneError("every", "a hook's period must be at least 1 step");
+  hooks_.push_back({every, std::move(hook)});
+}
+
+template <int D>
+double Engine<D>::next_dt() const {
+  if (scene_.dt > 0) return scene_.dt;
+  const bool av = P_.fields.viscosity;
+  const Real alpha = scene_.viscosity.alpha, beta = scene_.viscosity.beta;
+  Real dt = std::numeric_limits<Real>::infinity();
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (P_.fixed[i]) continue;
+    Real denom = P_.c[i] + P_.v[i].norm();
+    if (av) denom += 1.2 * (alpha * P_.c[i] + beta * P_.mu_max[i]);
+    dt = std::min(dt, scene_.cfl * P_.h[i] / denom);
+    const Real acc = P_.a[i].norm();
+    if (acc > 0) dt = std::min(dt, 0.25 * std::sqrt(P_.h[i] / acc));
+  }
+  return dt;
+}
+
+template <int D>
+void Engine<D>::check_state() const {
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    const char* bad = nullptr;
+    if (!P_.x[i].allFinite()) bad = "x";
+    else if (!P_.v[i].allFinite()) bad = "v";
+    else if (!std::isfinite(P_.rho[i]) || P_.rho[i] <= 0) bad = "rho";
+    else if (!std::isfinite(P_.e[i])) bad = "e";
+    else if (!std::isfinite(P_.p[i])) bad = "p";
+    if (!bad) continue;
+    const std::size_t b = static_cast<std::size_t>(P_.body[i]);
+    std::ostringstream o;
+    o << "numerical failure at step " << step_ << ", t = " << t_ << ": field '" << bad << "' of particle "
+      << (i - body_begin_[b]) << " of body '" << scene_.bodies[b].name << "' is not finite (or rho <= 0); x = (";
+    for (int d = 0; d < D; ++d) o << (d ? ", " : "") << P_.x[i][d];
+    o << ")";
+    throw RunError(o.str());
+  }
+  if (!(dt_ > 0) || !std::isfinite(dt_) || (dt_first_ > 0 && dt_ < 1e-6 * dt_first_)) {
+    std::ostringstream o;
+    o << "time step collapsed at step " << step_ << ", t = " << t_ << ": dt = " << dt_ << " (first dt " << dt_first_ << ")";
+    throw RunError(o.str());
+  }
+}
+
+template <int D>
+void Engine<D>::start() {
+  if (started_) return;
+  started_ = true;
+  if (!scene_.output.dir.empty()) {
+    const auto t0 = Clock::now();
+    std::filesystem::create_directories(scene_.output.dir);
+    writer_ = std::make_unique<SnapshotWriter>(scene_.output.dir, scene_.output.name, D);
+    add_time("output", seconds_since(t0));
+  }
+  integrator_.start(pipe_, *ctx_);
+  pair_evaluations_ += static_cast<long>(pairs_.pairs.size());
+  dt_ = next_dt();
+  dt_first_ = dt_;
+  check_state();
+  call_hooks();
+  write_snapshot();
+  next_snapshot_ = scene_.output.snapshot_every;
+}
+
+template <int D>
+void Engine<D>::one_step() {
+  Real dt = dt_;
+  if (scene_.t_end > 0 && t_ + dt > scene_.t_end) dt = scene_.t_end - t_;
+  integrator_.step(pipe_, *ctx_, dt);
+  pair_evaluations_ += static_cast<long>(pairs_.pairs.size());
+  t_ += dt;
+  ++step_;
+  const auto t1 = Clock::now();
+  dt_ = next_dt();
+  check_state();
+  add_time("time_step", seconds_since(t1));
+  call_hooks();
+  if (scene_.output.snapshot_every > 0 && t_ >= next_snapshot_ * (1 - 1e-12)) {
+    write_snapshot();
+    while (next_snapshot_ <= t_ * (1 + 1e-12)) next_snapshot_ += scene_.output.snapshot_every;
+  }
+}
+
+template <int D>
+void Engine<D>::call_hooks() {
+  if (hooks_.empty()) return;
+  const auto t0 = Clock::now();
+  for (auto& h : hooks_)
+    if (step_ % h.every == 0) h.fn(*this);
+  add_time("lua_callbacks", seconds_since(t0));
+}
+
+template <int D>
+void Engine<D>::write_snapshot() {
+  if (!writer_) return;
+  const auto t0 = Clock::now();
+  std::vector<FieldData> out;
+  auto vec = [&](const std::string& name, const std::vector<Vec>& v) {
+    FieldData f{name, D, {}};
+    f.data.reserve(v.size() * D);
+    for (const auto& x : v) for (int d = 0; d < D; ++d) f.data.push_back(x[d]);
+    out.push_back(std::move(f));
+  };
+  auto scal = [&](const std::string& name) {
+    FieldData f{name, 1, {}};
+    const auto& g = getter(name);
+    f.data.reserve(P_.size());
+    for (std::size_t i = 0; i < P_.size(); ++i) f.data.push_back(g(i));
+    out.push_back(std::move(f));
+  };
+  std::vector<std::string> want = scene_.output.fields;
+  if (want.empty()) {
+    want = {"x", "v", "a", "rho", "p", "e", "c", "m", "h", "body", "sigma_xx"};
+    if (P_.fields.strength) want.insert(want.end(), {"S", "eps_p", "von_mises"});
+    if (P_.fields.viscosity) want.push_back("a_av");
+  }
+  if (std::find(want.begin(), want.end(), "x") == want.end()) want.insert(want.begin(), "x");
+  for (const auto& w : want) {
+    if (w == "x") vec("x", P_.x);
+    else if (w == "v") vec("v", P_.v);
+    else if (w == "a") vec("a", P_.a);
+    else if (w == "a_av" && P_.fields.viscosity) vec("a_av", P_.a_av);
+    else if (w == "S" && P_.fields.strength) {
+      FieldData f{"S", 9, {}};
+      f.data.reserve(P_.size() * 9);
+      for (const auto& s : P_.S) for (int a = 0; a < 3; ++a) for (int b = 0; b < 3; ++b) f.data.push_back(s(a, b));
+      out.push_back(std::move(f));
+    } else if (getters_.count(w)) scal(w);
+  }
+  writer_->write(step_, t_, out);
+  add_time("output", seconds_since(t0));
+}
+
+template <int D>
+RunStats Engine<D>::run() {
+  const auto t0 = Clock::now();
+  ProgressLine progress(scene_.output.progress);
+  start();
+  std::string reason;
+  try {
+    for (;;) {
+      if (!stop_reason_.empty()) { reason = stop_reason_; break; }
+      if (scene_.t_end > 0 && t_ >= scene_.t_end * (1 - 1e-12)) { reason = "t_end"; break; }
+      if (scene_.max_steps > 0 && step_ >= scene_.max_steps) { reason = "max_steps"; break; }
+      one_step();
+      progress.update(t_, scene_.t_end, step_, dt_, seconds_since(t0));
+    }
+  } catch (const RunError&) {
+    progress.finish();
+    // Keep what the failed run shows: its last state as a final snapshot, the series so far.
+    try { write_snapshot(); if (writer_) { writer_->write_series(series_); writer_->close(); } } catch (...) {}
+    throw;
+  }
+  progress.finish();
+  const auto t_out = Clock::now();
+  if (scene_.output.snapshot_every <= 0 || t_ > 0) write_snapshot();
+  if (writer_) {
+    writer_->write_series(series_);
+    writer_->close();
+    write_series_csv(scene_.output.dir + "/" + scene_.output.name + "_series.csv", series_);
+  }
+  add_time("output", seconds_since(t_out));
+
+  RunStats s;
+  s.wall_time_s = seconds_since(t0);
+  s.steps = step_;
+  s.particles = static_cast<long>(P_.size());
+  s.particle_steps_per_second = s.wall_time_s > 0 ? double(step_) * double(P_.size()) / s.wall_time_s : 0;
+  s.pair_interactions_per_second = s.wall_time_s > 0 ? double(pair_evaluations_) / s.wall_time_s : 0;
+  s.t_final = t_;
+  s.stop_reason = reason;
+  s.pass_time_s = pipe_.times();
+  for (const auto& [k, v] : extra_time_) s.pass_time_s[k] += v;
+  double accounted = 0;
+  for (const auto& [k, v] : s.pass_time_s) accounted += v;
+  s.pass_time_s["integration_and_other"] = std::max(0.0, s.wall_time_s - accounted);
+  return s;
+}
+
+template <int D>
+void Engine<D>::advance(long n) {
+  start();
+  for (long k = 0; k < n; ++k) one_step();
+}
+
+// ---- StepView ----
+
+template <int D>
+std::pair<std::size_t, std::size_t> Engine<D>::range(const Selection& sel) const {
+  std::size_t b0 = 0, b1 = P_.size();
+  if (sel.body >= 0) {
+    if (static_cast<std::size_t>(sel.body) >= scene_.bodies.size())
+      throw SceneError("body", "no body with index " + std::to_string(sel.body));
+    b0 = body_begin_[sel.body];
+    b1 = body_begin_[sel.body + 1];
+  }
+  const std::size_t first = b0 + static_cast<std::size_t>(std::max(0L, sel.first));
+  std::size_t last = sel.count < 0 ? b1 : first + static_cast<std::size_t>(sel.count);
+  if (first > b1 || last > b1)
+    throw SceneError("first", "selection [" + std::to_string(sel.first) + ", +" + std::to_string(sel.count) +
+                                  ") is outside the " + std::to_string(b1 - b0) + " particles selected");
+  return {first, last};
+}
+
+template <int D>
+const ScalarGetter& Engine<D>::getter(const std::string& field) const {
+  auto it = getters_.find(field);
+  if (it == getters_.end()) {
+    std::string known;
+    for (const auto& [k, v] : getters_) known += (known.empty() ? "" : ", ") + k;
+    throw SceneError("field", "unknown field '" + field + "' (known here: " + known + ")");
+  }
+  return it->second;
+}
+
+template <int D>
+double Engine<D>::kinetic_energy(int body) const {
+  const auto [a, b] = range({body, 0, -1});
+  double k = 0;
+  for (std::size_t i = a; i < b; ++i) k += 0.5 * P_.m[i] * P_.v[i].squaredNorm();
+  return k;
+}
+
+template <int D>
+double Engine<D>::internal_energy(int body) const {
+  const auto [a, b] = range({body, 0, -1});
+  double u = 0;
+  for (std::size_t i = a; i < b; ++i) u += P_.m[i] * P_.e[i];
+  return u;
+}
+
+template <int D>
+Vec3 Engine<D>::momentum(int body) const {
+  const auto [a, b] = range({body, 0, -1});
+  Vec p = Vec::Zero();
+  for (std::size_t i = a; i < b; ++i) p += P_.m[i] * P_.v[i];
+  Vec3 out{0, 0, 0};
+  for (int d = 0; d < D; ++d) out[d] = p[d];
+  return out;
+}
+
+template <int D>
+Vec3 Engine<D>::contact_force(int body) const {
+  if (body < 0 || static_cast<std::size_t>(body) >= body_force_.size())
+    throw SceneError("body", "contact_force needs a body");
+  Vec3 out{0, 0, 0};
+  for (int d = 0; d < D; ++d) out[d] = body_force_[body][d];
+  return out;
+}
+
+template <int D>
+double Engine<D>::reduce(const std::string& field, Reduce op, const Selection& sel) const {
+  const auto& g = getter(field);
+  const auto [a, b] = range(sel);
+  if (a == b) throw SceneError("field", "reduction of '" + field + "' over an empty selection");
+  double acc = op == Reduce::Min ? std::numeric_limits<double>::infinity()
+             : op == Reduce::Max ? -std::numeric_limits<double>::infinity() : 0.0;
+  for (std::size_t i = a; i < b; ++i) {
+    const double v = g(i);
+    if (op == Reduce::Min) acc = std::min(acc, v);
+    else if (op == Reduce::Max) acc = std::max(acc, v);
+    else acc += v;
+  }
+  return op == Reduce::Mean ? acc / double(b - a) : acc;
+}
+
+template <int D>
+std::vector<double> Engine<D>::values(const std::string& field, const Selection& sel) const {
+  const auto& g = getter(field);
+  const auto [a, b] = range(sel);
+  std::vector<double> out;
+  out.reserve(b - a);
+  for (std::size_t i = a; i < b; ++i) out.push_back(g(i));
+  return out;
+}
+
+template <int D>
+long Engine<D>::particle_count(int body) const {
+  const auto [a, b] = range({body, 0, -1});
+  return static_cast<long>(b - a);
+}
+
+template <int D>
+int Engine<D>::body_index(const std::string& name) const {
+  for (std::size_t b = 0; b < scene_.bodies.size(); ++b)
+    if (scene_.bodies[b].name == name) return static_cast<int>(b);
+  std::string known;
+  for (const auto& b : scene_.bodies) known += (known.empty() ? "" : ", ") + b.name;
+  throw SceneError("body", "no body named '" + name + "' (bodies: " + known + ")");
+}
+
+template <int D>
+void Engine<D>::record(const std::string& name, double value) {
+  auto& s = series_[name];
+  s.t.push_back(t_);
+  s.value.push_back(value);
+}
+
+template class Engine<1>;
+template class Engine<2>;
+template class Engine<3>;
+
+}  // namespace sphlua

@@ -1,0 +1,92 @@
+// Engine<D>: the Simulation for one compile-time dimension. Owns the
+// particles, the pair list, the pipeline built for the scene, the
+// integrator, the hooks and the output.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "api/simulation.hpp"
+#include "diagnostics/field_access.hpp"
+#include "integrators/leapfrog.hpp"
+#include "pipeline/pass.hpp"
+
+namespace sphlua {
+
+class SnapshotWriter;
+
+template <int D>
+class Engine final : public Simulation, private StepView {
+ public:
+  using Vec = typename Dim<D>::Vec;
+
+  explicit Engine(SceneSpec scene);
+  ~Engine() override;
+
+  std::string describe() const override;
+  std::vector<std::string> passes() const override;
+  std::vector<std::string> fields() const override { return P_.allocated(); }
+  void add_hook(long every, StepHook hook) override;
+  RunStats run() override;
+  void advance(long n) override;
+  StepView& state() override { return *this; }
+  const std::map<std::string, Series>& series() const override { return series_; }
+
+ private:
+  // StepView
+  double time() const override { return t_; }
+  long step() const override { return step_; }
+  double dt() const override { return dt_; }
+  double kinetic_energy(int body) const override;
+  double internal_energy(int body) const override;
+  Vec3 momentum(int body) const override;
+  Vec3 contact_force(int body) const override;
+  double reduce(const std::string& field, Reduce op, const Selection& sel) const override;
+  std::vector<double> values(const std::string& field, const Selection& sel) const override;
+  long particle_count(int body) const override;
+  int body_index(const std::string& name) const override;
+  void record(const std::string& name, double value) override;
+  void stop(const std::string& reason) override { stop_reason_ = reason; }
+
+  void build_particles();
+  void build_pipeline();
+  void start();
+  void one_step();
+  double next_dt() const;
+  void check_state() const;
+  void call_hooks();
+  void write_snapshot();
+  std::pair<std::size_t, std::size_t> range(const Selection& sel) const;
+  const ScalarGetter& getter(const std::string& field) const;
+  void add_time(const std::string& what, double seconds) { extra_time_[what] += seconds; }
+
+  SceneSpec scene_;
+  Particles<D> P_;
+  PairList<D> pairs_;
+  std::vector<unsigned char> active_;
+  std::vector<Vec> body_force_;
+  std::vector<Real> pair_pi_;
+  std::vector<Vec> body_pair_force_;
+  std::vector<unsigned char> contact_closed_;
+  std::vector<std::size_t> body_begin_;  // particles of body b: [body_begin_[b], body_begin_[b+1])
+  Pipeline<D> pipe_;
+  Leapfrog<D> integrator_;
+  std::unique_ptr<StepContext<D>> ctx_;
+  std::map<std::string, ScalarGetter> getters_;
+  std::vector<std::string> notes_;  // scene remarks for describe()
+
+  struct Hook { long every; StepHook fn; };
+  std::vector<Hook> hooks_;
+  std::map<std::string, Series> series_;
+  std::map<std::string, double> extra_time_;
+
+  std::unique_ptr<SnapshotWriter> writer_;
+  double next_snapshot_ = 0.0;
+  double t_ = 0.0, dt_ = 0.0, dt_first_ = 0.0;
+  long step_ = 0;
+  long pair_evaluations_ = 0;
+  bool started_ = false;
+  std::string stop_reason_;
+};
+
+}  // namespace sphlua

@@ -1,0 +1,100 @@
+// The scene: everything a deck (or a test) decides before a run starts.
+// Plain data, independent of the compile-time dimension, so that the Lua
+// binding and the tests can fill it without templates; Simulation::create
+// validates it and picks the Dim<1|2|3> engine.
+#pragma once
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sphlua {
+
+using Vec3 = std::array<double, 3>;
+
+enum class EosKind { Linear, MieGruneisen };
+// Tensile branch of Mie-Grueneisen (formulation.md 4): linear a0*eta (default,
+// Libersky et al. 1993) or the seed paper's a0*eta^3.
+enum class MgTension { Linear, Cubic };
+
+struct EosSpec {
+  EosKind kind = EosKind::Linear;
+  double K = 0.0;      // linear: bulk modulus [Pa]
+  double C = 0.0;      // Mie-Grueneisen: bulk sound speed [m/s]
+  double S = 0.0;      // Mie-Grueneisen: Hugoniot slope
+  double Gamma = 0.0;  // Mie-Grueneisen: Grueneisen coefficient
+  MgTension tension = MgTension::Linear;
+};
+
+enum class StrengthKind { None, Elastic, VonMises };
+
+struct StrengthSpec {
+  StrengthKind kind = StrengthKind::None;
+  double mu = 0.0;     // shear modulus [Pa]
+  double yield = 0.0;  // von Mises yield stress [Pa]
+};
+
+struct MaterialSpec {
+  std::string name;
+  double rho0 = 0.0;
+  EosSpec eos;
+  StrengthSpec strength;
+};
+
+enum class KernelKind { CubicSpline };
+
+struct ViscositySpec {
+  bool enabled = true;
+  double alpha = 1.0;
+  double beta = 1.0;
+  double eta = 0.1;  // eta^2 h^2 regularises mu_ij; formulation.md 5
+};
+
+enum class CorrectionKind { Off, ShawReid };
+
+struct CorrectionSpec {
+  CorrectionKind kind = CorrectionKind::Off;
+  double lambda = 1.0;
+};
+
+// How particles of different bodies interact (formulation.md 9).
+enum class ContactMode {
+  Continuum,        // plain SPH sums across bodies: bodies can stick
+  CompressionOnly,  // an inter-body pair acts only while approaching or compressed
+};
+
+struct BodySpec {
+  std::string name;
+  int material = 0;              // index into SceneSpec::materials
+  double dx = 0.0;               // lattice spacing: mass = rho0 dx^dim, h = hdx dx
+  std::vector<Vec3> x;           // particle positions (components beyond dim are 0)
+  std::vector<Vec3> v;           // initial velocities, same length as x
+  bool fixed = false;            // prescribed motion: velocity stays v, not integrated
+};
+
+struct OutputSpec {
+  std::string dir;                    // empty: no files at all (tests)
+  std::string name = "run";           // file stem: <dir>/<name>.h5, .xdmf, _series.csv
+  double snapshot_every = 0.0;        // simulated time between snapshots; 0: first and last only
+  std::vector<std::string> fields;    // empty: the default set
+  bool progress = false;              // progress line on stderr
+};
+
+struct SceneSpec {
+  int dim = 0;
+  KernelKind kernel = KernelKind::CubicSpline;
+  double hdx = 1.3;
+  double cfl = 0.3;
+  double dt = 0.0;        // > 0: fixed time step instead of CFL
+  double t_end = 0.0;
+  long max_steps = 0;     // 0: no limit
+  Vec3 gravity{0, 0, 0};
+  ViscositySpec viscosity;
+  CorrectionSpec correction;
+  ContactMode contact = ContactMode::CompressionOnly;
+  std::vector<MaterialSpec> materials;
+  std::vector<BodySpec> bodies;
+  OutputSpec output;
+};
+
+}  // namespace sphlua

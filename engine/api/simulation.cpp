@@ -1,0 +1,72 @@
+// Simulation::create: checks the scene as a whole (each check names the deck
+// option at fault) and picks the engine for the scene's dimension.
+#include <cmath>
+
+#include "api/engine.hpp"
+
+namespace sphlua {
+
+const char* version() { return SPHLUA_VERSION; }
+
+namespace {
+
+void require(bool ok, const std::string& option, const std::string& what) {
+  if (!ok) throw SceneError(option, what);
+}
+
+void validate_material(const MaterialSpec& m) {
+  const std::string who = "material '" + m.name + "': ";
+  require(std::isfinite(m.rho0) && m.rho0 > 0, "rho0", who + "rho0 must be > 0");
+  if (m.eos.kind == EosKind::Linear) {
+    require(std::isfinite(m.eos.K) && m.eos.K > 0, "eos.K", who + "the linear EOS needs K > 0");
+  } else {
+    require(std::isfinite(m.eos.C) && m.eos.C > 0, "eos.C", who + "Mie-Grueneisen needs C > 0");
+    require(std::isfinite(m.eos.S) && m.eos.S >= 0, "eos.S", who + "Mie-Grueneisen needs S >= 0");
+    require(std::isfinite(m.eos.Gamma) && m.eos.Gamma >= 0, "eos.Gamma", who + "Mie-Grueneisen needs Gamma >= 0");
+  }
+  if (m.strength.kind != StrengthKind::None)
+    require(std::isfinite(m.strength.mu) && m.strength.mu > 0, "strength.mu", who + "strength needs mu > 0");
+  if (m.strength.kind == StrengthKind::VonMises)
+    require(std::isfinite(m.strength.yield) && m.strength.yield > 0, "strength.yield",
+            who + "von Mises needs yield > 0");
+}
+
+void validate(const SceneSpec& s) {
+  require(s.dim >= 1 && s.dim <= 3, "dim", "dim must be 1, 2 or 3");
+  require(std::isfinite(s.hdx) && s.hdx > 0, "hdx", "hdx must be > 0");
+  require(std::isfinite(s.cfl) && s.cfl > 0 && s.cfl <= 1, "cfl", "cfl must be in (0, 1]");
+  require(std::isfinite(s.dt) && s.dt >= 0, "dt", "dt must be >= 0 (0: CFL time step)");
+  require(s.t_end > 0 || s.max_steps > 0, "t_end", "give t_end > 0 or max_steps > 0");
+  require(s.max_steps >= 0, "max_steps", "max_steps must be >= 0");
+  if (s.viscosity.enabled) {
+    require(s.viscosity.alpha >= 0, "viscosity.alpha", "alpha must be >= 0");
+    require(s.viscosity.beta >= 0, "viscosity.beta", "beta must be >= 0");
+    require(s.viscosity.eta > 0, "viscosity.eta", "eta must be > 0");
+  }
+  require(std::isfinite(s.correction.lambda) && s.correction.lambda >= 0, "correction.lambda",
+          "lambda must be >= 0");
+  require(!s.materials.empty(), "material", "the scene has no material");
+  for (const auto& m : s.materials) validate_material(m);
+  require(!s.bodies.empty(), "body", "the scene has no body");
+  for (const auto& b : s.bodies) {
+    const std::string who = "body '" + b.name + "': ";
+    require(b.material >= 0 && static_cast<std::size_t>(b.material) < s.materials.size(), "material",
+            who + "unknown material");
+    require(std::isfinite(b.dx) && b.dx > 0, "dx", who + "dx must be > 0");
+    require(!b.x.empty(), "shape", who + "the shape holds no particle at this dx");
+    require(b.v.size() == b.x.size(), "velocity", who + "one velocity per particle");
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Simulation> Simulation::create(SceneSpec scene) {
+  validate(scene);
+  switch (scene.dim) {
+    case 1: return std::make_unique<Engine<1>>(std::move(scene));
+    case 2: return std::make_unique<Engine<2>>(std::move(scene));
+    default: return std::make_unique<Engine<3>>(std::move(scene));
+  }
+}
+
+}  // namespace sphlua

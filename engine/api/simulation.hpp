@@ -1,0 +1,103 @@
+// The only surface the Lua layer and the tests see of the engine.
+#pragma once
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "api/scene.hpp"
+
+namespace sphlua {
+
+// A scene the engine refuses; `option` names the deck option at fault.
+struct SceneError : std::runtime_error {
+  SceneError(std::string opt, const std::string& what)
+      : std::runtime_error(what), option(std::move(opt)) {}
+  std::string option;
+};
+
+// A run that failed numerically (NaN, collapsing dt): the diagnosis is the message.
+struct RunError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Which particles a reduction or a field read covers.
+struct Selection {
+  int body = -1;       // -1: all bodies
+  long first = 0;      // 0-based index inside the body (or global when body = -1)
+  long count = -1;     // -1: to the end
+};
+
+enum class Reduce { Min, Max, Sum, Mean };
+
+// Read-only view of the state at the end of a step, handed to hooks.
+class StepView {
+ public:
+  virtual ~StepView() = default;
+  virtual double time() const = 0;
+  virtual long step() const = 0;
+  virtual double dt() const = 0;
+  virtual double kinetic_energy(int body = -1) const = 0;
+  virtual double internal_energy(int body = -1) const = 0;
+  double total_energy(int body = -1) const { return kinetic_energy(body) + internal_energy(body); }
+  virtual Vec3 momentum(int body = -1) const = 0;
+  // Force on `body` from all other bodies, from the last force evaluation.
+  virtual Vec3 contact_force(int body) const = 0;
+  virtual double reduce(const std::string& field, Reduce op, const Selection& sel = {}) const = 0;
+  virtual std::vector<double> values(const std::string& field, const Selection& sel = {}) const = 0;
+  virtual long particle_count(int body = -1) const = 0;
+  virtual int body_index(const std::string& name) const = 0;  // throws SceneError if unknown
+  // Appends to the time series `name` (time = the current time).
+  virtual void record(const std::string& name, double value) = 0;
+  virtual void stop(const std::string& reason) = 0;
+};
+
+using StepHook = std::function<void(StepView&)>;
+
+struct Series {
+  std::vector<double> t;
+  std::vector<double> value;
+};
+
+struct RunStats {
+  double wall_time_s = 0;
+  long steps = 0;
+  long particles = 0;
+  double particle_steps_per_second = 0;
+  double pair_interactions_per_second = 0;
+  double t_final = 0;
+  std::string stop_reason;                  // "t_end", "max_steps", or a hook's reason
+  std::map<std::string, double> pass_time_s;
+};
+
+class Simulation {
+ public:
+  virtual ~Simulation() = default;
+
+  // Validates the scene (throws SceneError naming the option) and builds the
+  // pipeline of passes that the scene's effects call for.
+  static std::unique_ptr<Simulation> create(SceneSpec scene);
+
+  // Human-readable scene: bodies, materials, pipeline passes and terms.
+  virtual std::string describe() const = 0;
+  // Names of the passes in the pipeline, in execution order.
+  virtual std::vector<std::string> passes() const = 0;
+  // Names of the per-particle fields allocated for this scene.
+  virtual std::vector<std::string> fields() const = 0;
+
+  virtual void add_hook(long every, StepHook hook) = 0;
+  // Runs to t_end, max_steps, or a hook's stop. Throws RunError on a numerical failure.
+  virtual RunStats run() = 0;
+  // Advances exactly n steps (tests).
+  virtual void advance(long n) = 0;
+
+  virtual StepView& state() = 0;
+  virtual const std::map<std::string, Series>& series() const = 0;
+};
+
+const char* version();
+
+}  // namespace sphlua

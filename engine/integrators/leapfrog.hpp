@@ -1,0 +1,66 @@
+// Leapfrog in kick-drift-kick form, one force evaluation per step
+// (formulation.md 10). The "position-like" variables (x, rho, S) advance
+// with rates from the half-step velocity, which keeps the (rho, v) acoustic
+// oscillator symplectic: advancing rho with a rate from the wrong time level
+// amplifies the shortest waves every step and only AV hides it.
+//
+//   v^{n+1/2} = v^n + dt/2 a^n
+//   work pass (old pairs, old P, Pi):  de_old, mirrors a^n . v^{n+1/2}
+//   x^{n+1}   = x^n + dt v^{n+1/2};  neighbour search
+//   pair pass 1 with v^{n+1/2}:  drho, L;   rho^{n+1} = rho^n + dt drho
+//   constitutive: S^{n+1} (Jaumann, return), deviatoric work into e
+//   EOS at n+1 (with e predicted by de_old)
+//   pair pass 2 with v^{n+1/2}: a^{n+1}, de_new (mirrors a^{n+1} . v^{n+1/2})
+//   correction pass: a^{n+1}, de
+//   e^{n+1}   = e^n + dt [ (de_old + de_new)/2 + de ] + deviatoric work
+//   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}
+#pragma once
+#include <vector>
+
+#include "pipeline/pass.hpp"
+
+namespace sphlua {
+
+template <int D>
+class Leapfrog {
+ public:
+  // The first force evaluation, at t = 0, gives a^0.
+  void start(Pipeline<D>& pipe, StepContext<D>& ctx) {
+    pipe.run(Stage::Neighbours, ctx);
+    pipe.run(Stage::Pair1, ctx);
+    pipe.run(Stage::Eos, ctx);
+    pipe.run(Stage::Pair2, ctx);
+    pipe.run(Stage::Correction, ctx);
+  }
+
+  void step(Pipeline<D>& pipe, StepContext<D>& ctx, Real dt) {
+    auto& P = ctx.P;
+    const std::size_t n = P.size();
+    const Real half = 0.5 * dt;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!P.fixed[i]) P.v[i] += half * P.a[i];
+    pipe.run(Stage::Work, ctx);
+    for (std::size_t i = 0; i < n; ++i) P.x[i] += dt * P.v[i];
+    pipe.run(Stage::Neighbours, ctx);
+    pipe.run(Stage::Pair1, ctx);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (P.fixed[i]) continue;
+      P.rho[i] += dt * P.drho[i];
+      P.e[i] += dt * P.de_old[i];  // predictor for an EOS that depends on e
+    }
+    ctx.dt = dt;
+    pipe.run(Stage::Constitutive, ctx);  // adds the deviatoric work to e
+    pipe.run(Stage::Eos, ctx);
+    pipe.run(Stage::Pair2, ctx);
+    pipe.run(Stage::Correction, ctx);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (P.fixed[i]) continue;
+      // e holds e^n + dt de_old + deviatoric work: make the pressure and AV
+      // work time-centred and add the rest.
+      P.e[i] += dt * (0.5 * (P.de_new[i] - P.de_old[i]) + P.de[i]);
+      P.v[i] += half * P.a[i];
+    }
+  }
+};
+
+}  // namespace sphlua

@@ -1,0 +1,41 @@
+// Cubic B-spline kernel (Monaghan & Lattanzio 1985), formulation.md section 2.
+//   f(q) = 1 - 1.5 q^2 + 0.75 q^3   (0 <= q < 1)
+//        = 0.25 (2 - q)^3           (1 <= q < 2),   W = sigma_d / h^d f(q)
+#pragma once
+#include <numbers>
+
+#include "core/types.hpp"
+
+namespace sphlua {
+
+template <int D>
+struct CubicSpline {
+  static constexpr Real support = 2.0;  // in units of h
+  static constexpr Real sigma() {
+    if constexpr (D == 1) return 2.0 / 3.0;
+    else if constexpr (D == 2) return 10.0 / (7.0 * std::numbers::pi);
+    else return 1.0 / std::numbers::pi;
+  }
+  static Real norm(Real h) {
+    Real hd = h;
+    for (int k = 1; k < D; ++k) hd *= h;
+    return sigma() / hd;
+  }
+  static Real W(Real r, Real h) {
+    const Real q = r / h;
+    Real f = 0.0;
+    if (q < 1.0) f = 1.0 - 1.5 * q * q + 0.75 * q * q * q;
+    else if (q < 2.0) { const Real t = 2.0 - q; f = 0.25 * t * t * t; }
+    return norm(h) * f;
+  }
+  // dW/dr
+  static Real dWdr(Real r, Real h) {
+    const Real q = r / h;
+    Real df = 0.0;
+    if (q < 1.0) df = -3.0 * q + 2.25 * q * q;
+    else if (q < 2.0) { const Real t = 2.0 - q; df = -0.75 * t * t; }
+    return norm(h) * df / h;
+  }
+};
+
+}  // namespace sphlua

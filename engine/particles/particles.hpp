@@ -1,0 +1,70 @@
+// Particle storage: structure of arrays. Fields that only some effects need
+// (strength, viscosity, correction) are allocated only when the scene enables
+// them; `allocated()` lists what exists, so tests can check that a disabled
+// effect brings no field.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace sphlua {
+
+struct FieldSet {
+  bool strength = false;    // S, L, eps_p
+  bool viscosity = false;   // a_av, de_av
+  bool correction = false;  // smoothed AV fields
+};
+
+template <int D>
+struct Particles {
+  using Vec = typename Dim<D>::Vec;
+  using Mat = typename Dim<D>::Mat;
+
+  // always present
+  std::vector<Vec> x, v, a;
+  std::vector<Real> m, rho, e, h, c, p, drho;
+  // Energy rate in three parts (see integrators/leapfrog.hpp): the pressure
+  // and AV work that mirrors the old acceleration a^n, the one that mirrors
+  // the new acceleration a^{n+1}, and everything else (the correction).
+  std::vector<Real> de_old, de_new, de;
+  std::vector<Real> rho0;          // reference density of the particle's material
+  std::vector<int> body, material;
+  std::vector<unsigned char> fixed;
+  // strength
+  std::vector<Mat3> S;             // deviatoric stress
+  std::vector<Mat> L;              // velocity gradient dv^a/dx^b
+  std::vector<Real> eps_p;         // equivalent plastic strain
+  // viscosity
+  std::vector<Vec> a_av;
+  std::vector<Real> de_av;
+  std::vector<Real> mu_max;        // max_j |mu_ij|, for the AV time-step limit
+  // correction
+  std::vector<Vec> a_av_smooth;
+  std::vector<Real> de_av_smooth;
+
+  FieldSet fields;
+
+  std::size_t size() const { return x.size(); }
+
+  void allocate(std::size_t n, FieldSet f) {
+    fields = f;
+    x.assign(n, Vec::Zero()); v.assign(n, Vec::Zero()); a.assign(n, Vec::Zero());
+    for (auto* s : {&m, &rho, &e, &h, &c, &p, &drho, &de_old, &de_new, &de, &rho0}) s->assign(n, 0.0);
+    body.assign(n, 0); material.assign(n, 0); fixed.assign(n, 0);
+    if (f.strength) { S.assign(n, Mat3::Zero()); L.assign(n, Mat::Zero()); eps_p.assign(n, 0.0); }
+    if (f.viscosity) { a_av.assign(n, Vec::Zero()); de_av.assign(n, 0.0); mu_max.assign(n, 0.0); }
+    if (f.correction) { a_av_smooth.assign(n, Vec::Zero()); de_av_smooth.assign(n, 0.0); }
+  }
+
+  std::vector<std::string> allocated() const {
+    std::vector<std::string> out{"x", "v", "a", "m", "rho", "e", "h", "c", "p", "drho", "de_old", "de_new", "de",
+                                 "rho0", "body", "material", "fixed"};
+    if (fields.strength) out.insert(out.end(), {"S", "L", "eps_p"});
+    if (fields.viscosity) out.insert(out.end(), {"a_av", "de_av", "mu_max"});
+    if (fields.correction) out.insert(out.end(), {"a_av_smooth", "de_av_smooth"});
+    return out;
+  }
+};
+
+}  // namespace sphlua

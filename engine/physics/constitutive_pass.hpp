@@ -1,0 +1,77 @@
+// Point passes resolved once per material: the EOS (P, c) and, for materials
+// with strength, the Jaumann stress update, the von Mises return and the
+// deviatoric work (1/rho) S : epsdot. The material model is a template
+// parameter here, so the particle loop has no switch on the model.
+// Reads: rho, e, (L, S). Writes: p, c, (S, eps_p, e).
+#pragma once
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "materials/eos.hpp"
+#include "materials/strength.hpp"
+#include "pipeline/pass.hpp"
+
+namespace sphlua {
+
+template <int D, class EosT>
+class EosPass final : public Pass<D> {
+ public:
+  EosPass(std::string material, EosT eos, Real mu, std::vector<int> idx, std::string kind)
+      : material_(std::move(material)), eos_(eos), mu_(mu), idx_(std::move(idx)), kind_(std::move(kind)) {}
+  std::string name() const override { return "eos[" + material_ + "]"; }
+  Stage stage() const override { return Stage::Eos; }
+  std::string terms() const override {
+    return kind_ + " EOS, sound speed " + (mu_ > 0 ? "sqrt((dP/drho) + 4 mu / (3 rho))" : "sqrt(dP/drho)");
+  }
+  void run(StepContext<D>& ctx) override {
+    auto& P = ctx.P;
+    const Real shear = 4.0 * mu_ / 3.0;
+    for (int i : idx_) {
+      const EosState s = eos_(P.rho[i], P.e[i]);
+      P.p[i] = s.p;
+      P.c[i] = std::sqrt(s.dpdrho + shear / P.rho[i]);
+    }
+  }
+
+ private:
+  std::string material_;
+  EosT eos_;
+  Real mu_;
+  std::vector<int> idx_;
+  std::string kind_;
+};
+
+template <int D, bool Plastic>
+class StrengthPass final : public Pass<D> {
+ public:
+  StrengthPass(std::string material, Real mu, Real yield, std::vector<int> idx)
+      : material_(std::move(material)), mu_(mu), yield_(yield), idx_(std::move(idx)) {}
+  std::string name() const override { return "strength[" + material_ + "]"; }
+  Stage stage() const override { return Stage::Constitutive; }
+  std::string terms() const override {
+    return std::string("Jaumann-rate elastic deviatoric stress") +
+           (Plastic ? ", von Mises radial return (perfectly plastic)" : "") + ", deviatoric work S:epsdot/rho";
+  }
+  void run(StepContext<D>& ctx) override {
+    auto& P = ctx.P;
+    const Real dt = ctx.dt;
+    for (int i : idx_) {
+      if (P.fixed[i]) continue;
+      const Mat3 L3 = embed<D>(P.L[i]);
+      const Mat3 S0 = P.S[i];
+      Mat3 S1 = jaumann_update(S0, L3, mu_, dt);
+      if constexpr (Plastic) P.eps_p[i] += radial_return(S1, mu_, yield_);
+      const Mat3 Dr = 0.5 * (L3 + L3.transpose());
+      P.e[i] += dt * (0.5 * (S0 + S1)).cwiseProduct(Dr).sum() / P.rho[i];
+      P.S[i] = S1;
+    }
+  }
+
+ private:
+  std::string material_;
+  Real mu_, yield_;
+  std::vector<int> idx_;
+};
+
+}  // namespace sphlua

@@ -1,0 +1,101 @@
+// Pair pass 1 (formulation.md 3 and 11.3), with the velocity of the half step:
+//   d rho_i/dt = sum_j m_j v_ij . grad_i W_ij
+//   L_i        = - sum_j (m_j/rho_j) v_ij (x) grad_i W_ij        (Strength only)
+// Contact (compression-only, several bodies), decided first, per pair of
+// bodies: two bodies act as one continuum while the net force between them
+// is compressive; when it turns tensile (it pulls body a towards body b's
+// centroid) the contact opens and their particles stop interacting, in
+// momentum and in continuity alike; it closes again when two of their
+// particles come within touching distance (the lattice spacing). Deciding per
+// body pair rather than per particle pair matters: a per-pair rule flickers
+// with particle noise, and each flicker that drops a receding pair from the
+// continuity sum ratchets the density up (measured: rods gaining 60 % kinetic
+// energy with AV off). At release the cross-body density contributions are
+// back to about zero, since they integrate to the change of W_ij and the
+// interface has returned to its unstrained spacing.
+// Reads: x, v, m, rho, h, body, body_pair_force. Writes: drho, (L), (active, contact_closed).
+#pragma once
+#include "physics/stress.hpp"
+#include "pipeline/pass.hpp"
+
+namespace sphlua {
+
+template <int D, bool Strength, bool Contact>
+class ContinuityPass final : public Pass<D> {
+ public:
+  explicit ContinuityPass(Real hdx = 1.0) : hdx_(hdx) {}
+  std::string name() const override { return "continuity"; }
+  Stage stage() const override { return Stage::Pair1; }
+  std::string terms() const override {
+    std::string t = "d rho/dt (continuity)";
+    if (Strength) t += ", velocity gradient L";
+    if (Contact) t += ", compression-only contact (bodies released when the force between them turns tensile)";
+    return t;
+  }
+
+  void run(StepContext<D>& ctx) override {
+    using Vec = typename Dim<D>::Vec;
+    auto& P = ctx.P;
+    const std::size_t n = P.size();
+    for (std::size_t i = 0; i < n; ++i) P.drho[i] = 0.0;
+    if constexpr (Strength) for (auto& l : P.L) l.setZero();
+    const auto& pairs = ctx.pairs.pairs;
+    if constexpr (Contact) decide_contact(ctx);
+
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      if constexpr (Contact) if (!ctx.active[k]) continue;
+      const auto& pr = pairs[k];
+      const int i = pr.i, j = pr.j;
+      const Vec g = pr.F * pr.xij;
+      const Vec vij = P.v[i] - P.v[j];
+      const Real vdw = vij.dot(g);
+      P.drho[i] += P.m[j] * vdw;
+      P.drho[j] += P.m[i] * vdw;
+      if constexpr (Strength) {
+        const typename Dim<D>::Mat vg = vij * g.transpose();
+        P.L[i] -= (P.m[j] / P.rho[j]) * vg;
+        P.L[j] -= (P.m[i] / P.rho[i]) * vg;
+      }
+    }
+  }
+
+ private:
+  void decide_contact(StepContext<D>& ctx) {
+    using Vec = typename Dim<D>::Vec;
+    const auto& P = ctx.P;
+    const int nb = ctx.bodies;
+    // open the contacts whose net force has turned tensile
+    centroid_.assign(nb, Vec::Zero());
+    mass_.assign(nb, 0.0);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      centroid_[P.body[i]] += P.m[i] * P.x[i];
+      mass_[P.body[i]] += P.m[i];
+    }
+    for (int b = 0; b < nb; ++b) centroid_[b] /= mass_[b];
+    for (int a = 0; a < nb; ++a)
+      for (int b = 0; b < nb; ++b)
+        if (a != b && ctx.contact_closed[a * nb + b] &&
+            ctx.body_pair_force[a * nb + b].dot(centroid_[b] - centroid_[a]) > 0) {
+          ctx.contact_closed[a * nb + b] = ctx.contact_closed[b * nb + a] = 0;
+        }
+    // close the open ones whose particles touch
+    const auto& pairs = ctx.pairs.pairs;
+    for (const auto& pr : pairs) {
+      const int a = P.body[pr.i], b = P.body[pr.j];
+      if (a == b || ctx.contact_closed[a * nb + b]) continue;
+      const Real touch = (1.0 + 1e-6) * 0.5 * (P.h[pr.i] + P.h[pr.j]) / hdx_;
+      if (pr.xij.squaredNorm() <= touch * touch) ctx.contact_closed[a * nb + b] = ctx.contact_closed[b * nb + a] = 1;
+    }
+    ctx.active.resize(pairs.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const int a = P.body[pairs[k].i], b = P.body[pairs[k].j];
+      ctx.active[k] = a == b || ctx.contact_closed[a * nb + b];
+    }
+  }
+
+  Real hdx_;
+  std::vector<typename Dim<D>::Vec> centroid_;
+  std::vector<Real> mass_;
+};
+
+}  // namespace sphlua

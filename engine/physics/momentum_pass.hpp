@@ -1,0 +1,115 @@
+// Pair pass 2 (formulation.md 3, 5 and 11.5), at the new positions and
+// pressures, with the half-step velocity:
+//   dv_i/dt  = sum_j m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) . grad_i W_ij
+//   de_new_i = 1/2 sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) v_ij . grad_i W_ij
+// and, when viscosity is on (Monaghan & Gingold 1983), the AV parts kept apart:
+//   Pi_ij    = (-alpha cbar mu_ij + beta mu_ij^2) / rhobar  for v_ij . x_ij < 0
+//   mu_ij    = h_ij v_ij . x_ij / (r_ij^2 + eta^2 h_ij^2)
+//   a_av_i   = - sum_j m_j Pi_ij grad_i W_ij
+//   de_av_i  = 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij
+// a = pressure/stress part + a_av; de_new includes the AV work. With several bodies, the force
+// that each body receives from the others is summed too (contact diagnostics).
+// Pi_ij is kept per pair for the work pass of the next step.
+// Reads: x, v, m, rho, p, c, h, (S), body, (active). Writes: a, de_new, de,
+// (a_av, de_av, mu_max, pair_pi), body_force.
+#pragma once
+#include <cmath>
+
+#include "physics/stress.hpp"
+#include "pipeline/pass.hpp"
+
+namespace sphlua {
+
+struct ViscosityParams {
+  Real alpha = 1.0, beta = 1.0, eta = 0.1;
+};
+
+template <int D, bool AV, bool Strength, bool Contact, bool MultiBody>
+class MomentumPass final : public Pass<D> {
+ public:
+  explicit MomentumPass(ViscosityParams av) : av_(av) {}
+  std::string name() const override { return "momentum"; }
+  Stage stage() const override { return Stage::Pair2; }
+  std::string terms() const override {
+    std::string t = Strength ? "momentum (pressure + deviatoric stress)" : "momentum (pressure)";
+    t += ", pressure work";
+    if (AV) t += ", Monaghan AV (a_av, de_av kept separately)";
+    if (MultiBody) t += ", inter-body force";
+    return t;
+  }
+
+  void run(StepContext<D>& ctx) override {
+    using Vec = typename Dim<D>::Vec;
+    using Mat = typename Dim<D>::Mat;
+    auto& P = ctx.P;
+    const std::size_t n = P.size();
+    sr2_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      P.a[i].setZero();
+      P.de_new[i] = 0.0;
+      P.de[i] = 0.0;
+      sr2_[i] = stress_over_rho2<D, Strength>(P, static_cast<int>(i));
+      if constexpr (AV) { P.a_av[i].setZero(); P.de_av[i] = 0.0; P.mu_max[i] = 0.0; }
+    }
+    if constexpr (MultiBody) {
+      for (auto& f : ctx.body_force) f.setZero();
+      for (auto& f : ctx.body_pair_force) f.setZero();
+    }
+    const Real eta2 = av_.eta * av_.eta;
+    if constexpr (AV) ctx.pair_pi.assign(ctx.pairs.pairs.size(), 0.0);
+
+    const auto& pairs = ctx.pairs.pairs;
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      if constexpr (Contact) if (!ctx.active[k]) continue;
+      const auto& pr = pairs[k];
+      const int i = pr.i, j = pr.j;
+      const Vec g = pr.F * pr.xij;
+      const Vec vij = P.v[i] - P.v[j];
+      const Real vdw = vij.dot(g);
+      const Mat s = sr2_[i] + sr2_[j];
+      Vec f = s * g;  // per unit neighbour mass
+      Real pw = 0.5 * (P.p[i] / (P.rho[i] * P.rho[i]) + P.p[j] / (P.rho[j] * P.rho[j])) * vdw;
+      if constexpr (AV) {
+        const Real vx = vij.dot(pr.xij);
+        if (vx < 0) {
+          const Real hij = 0.5 * (P.h[i] + P.h[j]);
+          const Real mu = hij * vx / (pr.xij.squaredNorm() + eta2 * hij * hij);
+          const Real cbar = 0.5 * (P.c[i] + P.c[j]);
+          const Real rhobar = 0.5 * (P.rho[i] + P.rho[j]);
+          const Real Pi = (-av_.alpha * cbar * mu + av_.beta * mu * mu) / rhobar;
+          const Vec fa = -Pi * g;
+          P.a_av[i] += P.m[j] * fa;
+          P.a_av[j] -= P.m[i] * fa;
+          const Real ea = 0.5 * Pi * vdw;
+          P.de_av[i] += P.m[j] * ea;
+          P.de_av[j] += P.m[i] * ea;
+          pw += ea;
+          ctx.pair_pi[k] = Pi;
+          P.mu_max[i] = std::max(P.mu_max[i], -mu);
+          P.mu_max[j] = std::max(P.mu_max[j], -mu);
+          f += fa;
+        }
+      }
+      P.a[i] += P.m[j] * f;
+      P.a[j] -= P.m[i] * f;
+      P.de_new[i] += P.m[j] * pw;
+      P.de_new[j] += P.m[i] * pw;
+      if constexpr (MultiBody) {
+        if (P.body[i] != P.body[j]) {
+          const Vec fij = P.m[i] * P.m[j] * f;
+          const int bi = P.body[i], bj = P.body[j];
+          ctx.body_force[bi] += fij;
+          ctx.body_force[bj] -= fij;
+          ctx.body_pair_force[bi * ctx.bodies + bj] += fij;
+          ctx.body_pair_force[bj * ctx.bodies + bi] -= fij;
+        }
+      }
+    }
+  }
+
+ private:
+  ViscosityParams av_;
+  std::vector<typename Dim<D>::Mat> sr2_;
+};
+
+}  // namespace sphlua

@@ -1,0 +1,77 @@
+// A pass is one step of a force evaluation. The pipeline holds only the
+// passes that the scene's effects call for: an effect that is off has no
+// pass, hence no loop and no branch in anybody else's loop.
+#pragma once
+#include <chrono>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+#include "neighbors/pair_list.hpp"
+#include "particles/particles.hpp"
+
+namespace sphlua {
+
+enum class Stage { Work, Neighbours, Pair1, Constitutive, Eos, Pair2, Correction };
+inline const char* stage_name(Stage s) {
+  switch (s) {
+    case Stage::Work: return "work on old pairs";
+    case Stage::Neighbours: return "neighbours";
+    case Stage::Pair1: return "pair pass 1";
+    case Stage::Constitutive: return "constitutive";
+    case Stage::Eos: return "eos";
+    case Stage::Pair2: return "pair pass 2";
+    case Stage::Correction: return "pair pass 3";
+  }
+  return "?";
+}
+
+template <int D>
+struct StepContext {
+  using Vec = typename Dim<D>::Vec;
+  Particles<D>& P;
+  PairList<D>& pairs;
+  std::vector<unsigned char>& active;  // per pair; used only in compression-only contact
+  std::vector<Vec>& body_force;        // force on each body from the other bodies
+  std::vector<Vec>& body_pair_force;   // [a * bodies + b]: force on body a from body b
+  std::vector<unsigned char>& contact_closed;  // [a * bodies + b]: compression-only contact state
+  std::vector<Real>& pair_pi;          // Pi_ij of the last momentum pass (AV only)
+  Real dt = 0.0;                       // for point passes that integrate (constitutive)
+  int bodies = 1;
+};
+
+template <int D>
+class Pass {
+ public:
+  virtual ~Pass() = default;
+  virtual std::string name() const = 0;
+  virtual Stage stage() const = 0;
+  // The terms this pass evaluates, for --dry-run and the run log.
+  virtual std::string terms() const = 0;
+  virtual void run(StepContext<D>& ctx) = 0;
+};
+
+template <int D>
+class Pipeline {
+ public:
+  void add(std::unique_ptr<Pass<D>> p) { passes_.push_back(std::move(p)); }
+
+  void run(Stage s, StepContext<D>& ctx) {
+    for (auto& p : passes_) {
+      if (p->stage() != s) continue;
+      const auto t0 = std::chrono::steady_clock::now();
+      p->run(ctx);
+      time_[p->name()] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  }
+  const std::vector<std::unique_ptr<Pass<D>>>& passes() const { return passes_; }
+  std::map<std::string, double>& times() { return time_; }
+
+ private:
+  std::vector<std::unique_ptr<Pass<D>>> passes_;
+  std::map<std::string, double> time_;
+};
+
+}  // namespace sphlua

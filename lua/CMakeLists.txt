@@ -1,0 +1,29 @@
+# sphlua_lua: the deck API (global `sph`) over engine/api. The dependency goes
+# one way only: engine/ never includes Lua (checked in engine/CMakeLists.txt).
+add_library(sphlua_lua STATIC
+  api.cpp
+  bodies.cpp
+  boundary.cpp
+  context.cpp
+  convert.cpp
+  deck_runner.cpp
+  environment.cpp
+  geometry.cpp
+  handles.cpp
+  hooks.cpp
+  materials.cpp
+  options.cpp
+  params.cpp
+  simulation_binding.cpp
+  step_view.cpp
+  suggest.cpp
+  summary.cpp)
+target_include_directories(sphlua_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# PUBLIC: the tests link only sphlua_lua and use the engine API, Lua and json.
+target_link_libraries(sphlua_lua
+  PUBLIC sphlua_engine PkgConfig::LUA nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt)
+
+add_executable(sphlua main.cpp)
+target_link_libraries(sphlua PRIVATE sphlua_lua CLI11::CLI11)
+set_target_properties(sphlua PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

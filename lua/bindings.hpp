@@ -1,0 +1,48 @@
+// The deck API, one registration function per binding file. Each adds its
+// functions to the `sph` table at stack index `sph` and creates its types.
+#pragma once
+#include <lua.hpp>
+
+#include "api/simulation.hpp"
+
+namespace sphlua::lua {
+
+struct DeckContext;
+struct SimState;
+
+// environment.cpp: the standard libraries a deck may use (the future sandbox).
+void open_deck_environment(lua_State* L);
+
+void register_params(lua_State* L, int sph);      // params.cpp
+// Throws a DeckError if the command line gave name=value overrides but the deck
+// never called sph.params (the overrides would otherwise be ignored silently).
+void check_overrides_consumed(const DeckContext& ctx);
+void register_materials(lua_State* L, int sph);   // materials.cpp
+void register_geometry(lua_State* L, int sph);    // geometry.cpp
+void register_step_view(lua_State* L);            // step_view.cpp
+void register_simulation(lua_State* L, int sph);  // simulation_binding.cpp
+
+// Installs the whole `sph` table (all of the above) as a global.
+void register_deck_api(lua_State* L);
+
+// bodies.cpp: sim:body{...}
+int sim_body(lua_State* L);
+
+// hooks.cpp: sim:on_step{...}, and handing the registered callbacks to the engine.
+int sim_on_step(lua_State* L);
+void install_hooks(DeckContext& ctx, SimState& sim);
+
+// step_view.cpp: a view over `view`, or over nothing (re-pointed by hooks).
+void push_view(lua_State* L, int sim, StepView* view);
+
+// deck_runner.cpp: the message handler that appends a traceback to errors
+// raised by Lua code (binding errors are complete and left as they are).
+int traceback_handler(lua_State* L);
+
+// Calls a function pushed as for lua_call (function, then `nargs` arguments)
+// through traceback_handler. On success leaves `nresults` results and returns
+// ""; on failure pops everything it was given and returns the message, which
+// carries the Lua file:line and a traceback.
+std::string protected_call(lua_State* L, int nargs, int nresults);
+
+}  // namespace sphlua::lua

@@ -1,0 +1,131 @@
+// sim:body{ name, material, shape, dx, velocity, fixed, origin }: fills a body
+// with the lattice points of its shape and gives them their initial velocity.
+#include <fmt/format.h>
+
+#include "bindings.hpp"
+#include "boundary.hpp"
+#include "context.hpp"
+#include "convert.hpp"
+#include "handles.hpp"
+#include "options.hpp"
+
+namespace sphlua::lua {
+
+namespace {
+
+template <class T>
+T& required_handle(OptionReader& opt, lua_State* L, const char* key, const char* type, const char* display) {
+  if (opt.push(key) == LUA_TNIL) throw OptionError("missing required " + opt.name(key) + " (" + display + ")");
+  T& h = check_handle<T>(L, -1, type, opt.name(key), display);
+  lua_pop(L, 1);  // the option table keeps the handle alive
+  return h;
+}
+
+int material_slot(DeckContext& ctx, SimState& sim, int material_id) {
+  if (auto it = sim.material_slot.find(material_id); it != sim.material_slot.end()) return it->second;
+  const int slot = static_cast<int>(sim.scene.materials.size());
+  const MaterialEntry& m = ctx.materials.at(static_cast<std::size_t>(material_id));
+  sim.scene.materials.push_back(m.spec);
+  sim.material_slot.emplace(material_id, slot);
+  sim.option_sites[fmt::format("materials[{}]", slot)] = m.site;
+  sim.option_sites["materials." + m.spec.name] = m.site;
+  return slot;
+}
+
+// Calls velocity(x, y, z) -> vx, vy, vz for every particle; the function is at `fn`.
+void velocities_from_function(lua_State* L, int fn, BodySpec& body, int dim, const OptionReader& opt) {
+  if (!lua_checkstack(L, 8)) throw OptionError("Lua stack exhausted");
+  body.v.assign(body.x.size(), Vec3{0, 0, 0});
+  for (std::size_t i = 0; i < body.x.size(); ++i) {
+    lua_pushvalue(L, fn);
+    for (double c : body.x[i]) lua_pushnumber(L, c);
+    const std::string error = protected_call(L, 3, 3);
+    if (!error.empty()) throw DeckError(ErrorKind::Script, error);
+    for (int k = 0; k < 3; ++k) {
+      const int index = -3 + k;
+      if (lua_isnil(L, index)) {
+        if (k == 0) opt.fail("velocity", "function returned nothing; it must return vx[, vy, vz]");
+        continue;
+      }
+      const double c = to_number(L, index, fmt::format("component {} returned by the 'velocity' function", k + 1));
+      if (k >= dim && c != 0)
+        opt.fail("velocity", fmt::format("function returned a non-zero component {} in a {}-D simulation", k + 1, dim));
+      body.v[i][static_cast<std::size_t>(k)] = c;
+    }
+    lua_pop(L, 3);
+  }
+}
+
+}  // namespace
+
+int sim_body(lua_State* L) {
+  DeckContext& ctx = DeckContext::get(L);
+  const auto& h = check_handle<SimulationHandle>(L, 1, simulation_type, "self",
+                                                 "a simulation (write sim:body{...}, with a colon)");
+  SimState& sim = ctx.sim(h.id);
+  if (sim.run_started) throw OptionError("bodies must be added before sim:run()");
+  if (lua_gettop(L) != 2) throw OptionError("expects one table of options: sim:body{ name = ..., ... }");
+  const int dim = sim.scene.dim;
+  OptionReader opt(L, 2);
+
+  BodySpec body;
+  body.name = opt.required_string("name");
+  if (body.name.empty()) opt.fail("name", "must not be empty");
+  for (std::size_t i = 0; i < sim.scene.bodies.size(); ++i)
+    if (sim.scene.bodies[i].name == body.name)
+      opt.fail("name", "'" + body.name + "' is already used by the body added at " + site_name(sim.body_sites[i]));
+  const auto& material = required_handle<MaterialHandle>(opt, L, "material", material_type, "a material from sph.material");
+  const auto& shape = required_handle<ShapeHandle>(opt, L, "shape", shape_type, "a shape (from sph.disc, sph.box, ...)");
+  if (shape.dim != dim)
+    opt.fail("shape", fmt::format("is a {}-D {}, but the simulation has dim = {}", shape.dim, shape.kind, dim));
+  body.dx = opt.required_number("dx", Range::positive());
+  body.fixed = opt.boolean("fixed").value_or(false);
+  const auto origin = opt.vector("origin", dim);
+
+  Vec3 velocity{0, 0, 0};
+  int velocity_fn = 0;
+  switch (opt.push("velocity")) {
+    case LUA_TNIL: lua_pop(L, 1); break;
+    case LUA_TFUNCTION: velocity_fn = lua_gettop(L); break;  // stays on the stack for the calls
+    case LUA_TTABLE:
+      velocity = to_vector(L, -1, dim, opt.name("velocity"));
+      lua_pop(L, 1);
+      break;
+    default: {
+      const std::string got = type_name(L, -1);
+      opt.fail("velocity", fmt::format("must be an array of 1 to {} numbers or a function(x, y, z), got {}", dim, got));
+    }
+  }
+  opt.finish();  // before the fill: a typo must not wait for a million predicate calls
+
+  {
+    ActiveThread active(ctx, L);  // predicate shapes call back into Lua on this thread
+    ctx.callback_error.clear();
+    body.x = origin ? lattice_fill(*shape.shape, dim, body.dx, *origin) : lattice_fill(*shape.shape, dim, body.dx);
+  }
+  if (!ctx.callback_error.empty()) {
+    const std::string error = std::move(ctx.callback_error);
+    ctx.callback_error.clear();
+    throw DeckError(ErrorKind::Script, error);
+  }
+  if (body.x.empty())
+    throw OptionError("body '" + body.name + "': the shape holds no particle at dx = " + number_text(body.dx) +
+                      " (is the shape smaller than dx, or is its predicate never true?)");
+
+  if (velocity_fn)
+    velocities_from_function(L, velocity_fn, body, dim, opt);
+  else
+    body.v.assign(body.x.size(), velocity);
+  body.material = material_slot(ctx, sim, material.id);
+
+  const int index = static_cast<int>(sim.scene.bodies.size());
+  const std::string site = where(L);
+  sim.option_sites[fmt::format("bodies[{}]", index)] = site;
+  sim.option_sites["bodies." + body.name] = site;
+  sim.body_sites.push_back(site);
+  sim.scene.bodies.push_back(std::move(body));
+  new_handle<BodyHandle>(L, body_type, sim.id, index);
+  return 1;
+}
+
+}  // namespace sphlua::lua

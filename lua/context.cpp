@@ -1,0 +1,45 @@
+#include "context.hpp"
+
+#include <utility>
+
+namespace sphlua::lua {
+
+namespace {
+// Its address is the registry key; the value is unused.
+const char context_key = 0;
+}  // namespace
+
+DeckContext::DeckContext(DeckConfig cfg, std::ostream& output)
+    : config(std::move(cfg)), out(output) {
+  record.deck = config.path;
+}
+
+DeckContext& DeckContext::get(lua_State* L) {
+  lua_rawgetp(L, LUA_REGISTRYINDEX, &context_key);
+  auto* ctx = static_cast<DeckContext*>(lua_touserdata(L, -1));
+  lua_pop(L, 1);
+  return *ctx;  // installed before any binding can run
+}
+
+void DeckContext::install(lua_State* L) {
+  lua_pushlightuserdata(L, this);
+  lua_rawsetp(L, LUA_REGISTRYINDEX, &context_key);
+}
+
+void DeckContext::note_error(ErrorKind kind, const char* message) {
+  last_kind = kind;
+  last_message = message ? message : "";
+}
+
+int exit_code(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::Usage:
+    case ErrorKind::Syntax:
+    case ErrorKind::Option: return 2;
+    case ErrorKind::Run: return 3;
+    case ErrorKind::Script: return 1;
+  }
+  return 1;
+}
+
+}  // namespace sphlua::lua

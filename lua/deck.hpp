@@ -1,0 +1,36 @@
+// What a deck run takes in (DeckConfig) and what it leaves behind for the
+// summary (DeckRecord). Plain data shared by the runner, main and the tests.
+#pragma once
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "api/simulation.hpp"
+
+namespace sphlua::lua {
+
+struct DeckConfig {
+  std::string path;                                         // as given: messages quote it
+  std::vector<std::pair<std::string, std::string>> overrides;  // name=value, command-line order
+  std::string out_dir;                                      // empty: the engine writes no files
+  bool dry_run = false;                                     // stop at sim:run() after describe()
+  bool progress = false;                                    // force output.progress on
+};
+
+// A parameter's value keeps the type of its default (integers stay integers).
+using ParamValue = std::variant<bool, long long, double, std::string>;
+
+struct DeckRecord {
+  std::string deck;
+  std::map<std::string, ParamValue> parameters;  // after overrides
+  std::map<std::string, double> metrics;         // sim:report(name, value)
+  bool run_attempted = false;                    // a sim:run() reached the engine
+  std::optional<RunStats> stats;                 // of the last completed run
+  std::string run_error;                         // why the last attempted run failed
+  std::string deck_error;                        // why the deck failed (possibly after its run)
+};
+
+}  // namespace sphlua::lua

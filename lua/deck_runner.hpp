@@ -1,0 +1,38 @@
+// Loads and runs one deck in a fresh Lua state. Used by main and, in process,
+// by the tests.
+#pragma once
+#include <iosfwd>
+#include <memory>
+
+#include "deck.hpp"
+#include "errors.hpp"
+
+struct lua_State;
+
+namespace sphlua::lua {
+
+struct DeckContext;
+
+class DeckRunner {
+ public:
+  // `out` receives what the deck's run prints through the binding (the
+  // --dry-run description); Lua's own print goes to stdout.
+  DeckRunner(DeckConfig config, std::ostream& out);
+  ~DeckRunner();
+  DeckRunner(const DeckRunner&) = delete;
+  DeckRunner& operator=(const DeckRunner&) = delete;
+
+  // Runs the deck to its end (or to sim:run() in dry-run mode). Throws
+  // DeckError with a complete message; record() stays valid either way.
+  void run();
+
+  const DeckRecord& record() const;
+
+ private:
+  void fail(ErrorKind kind, const std::string& message);
+
+  std::unique_ptr<DeckContext> ctx_;
+  lua_State* L_ = nullptr;
+};
+
+}  // namespace sphlua::lua

@@ -1,0 +1,319 @@
+// sph.simulation{...} -> simulation handle, and its methods: body (bodies.cpp),
+// on_step (hooks.cpp), run, series, state, report.
+#include <cctype>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "bindings.hpp"
+#include "boundary.hpp"
+#include "context.hpp"
+#include "convert.hpp"
+#include "handles.hpp"
+#include "options.hpp"
+#include "suggest.hpp"
+
+namespace sphlua::lua {
+
+namespace {
+
+SimState& self(lua_State* L, const char* method) {
+  const auto& h = check_handle<SimulationHandle>(
+      L, 1, simulation_type, "self", (std::string("a simulation (write sim:") + method + "(...), with a colon)").c_str());
+  return DeckContext::get(L).sim(h.id);
+}
+
+// The name doubles as the output file stem, so keep it to safe characters.
+bool is_file_stem(const std::string& s) {
+  if (s.empty() || s[0] == '.') return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) return false;
+  return true;
+}
+
+void read_viscosity(OptionReader& opt, ViscositySpec& v) {
+  switch (opt.type("viscosity")) {
+    case LUA_TNIL: return;
+    case LUA_TBOOLEAN: v.enabled = *opt.boolean("viscosity"); return;
+    case LUA_TTABLE: {
+      OptionReader t = opt.table("viscosity");
+      v.enabled = true;
+      v.alpha = t.number("alpha", v.alpha, Range::non_negative());
+      v.beta = t.number("beta", v.beta, Range::non_negative());
+      v.eta = t.number("eta", v.eta, Range::positive());
+      t.finish();
+      return;
+    }
+    default:
+      opt.fail("viscosity", "must be false or a table { alpha = 1, beta = 1, eta = 0.1 }");
+  }
+}
+
+void read_correction(OptionReader& opt, CorrectionSpec& c) {
+  const std::initializer_list<std::pair<const char*, CorrectionKind>> kinds = {{"off", CorrectionKind::Off},
+                                                                               {"shaw-reid", CorrectionKind::ShawReid}};
+  switch (opt.type("correction")) {
+    case LUA_TNIL: return;
+    case LUA_TSTRING: c.kind = *opt.choice<CorrectionKind>("correction", kinds); return;
+    case LUA_TTABLE: {
+      OptionReader t = opt.table("correction");
+      const auto kind = t.choice<CorrectionKind>("kind", kinds);
+      if (!kind) throw OptionError("missing required " + t.name("kind") + " ('off' or 'shaw-reid')");
+      c.kind = *kind;
+      if (c.kind == CorrectionKind::ShawReid) c.lambda = t.number("lambda", c.lambda, Range::positive());
+      t.finish();
+      return;
+    }
+    default:
+      opt.fail("correction", "must be 'off', 'shaw-reid' or a table { kind = 'shaw-reid', lambda = 1 }");
+  }
+}
+
+void read_output(OptionReader& opt, OutputSpec& out) {
+  if (!opt.has("output")) return;
+  OptionReader t = opt.table("output");
+  out.snapshot_every = t.number("every", out.snapshot_every, Range::non_negative());
+  if (auto fields = t.strings("fields")) out.fields = *fields;
+  out.progress = t.boolean("progress").value_or(out.progress);
+  t.finish();
+}
+
+int simulation(lua_State* L) {
+  DeckContext& ctx = DeckContext::get(L);
+  if (lua_gettop(L) != 1) throw OptionError("expects one table of options: sph.simulation{ dim = ..., ... }");
+  OptionReader opt(L, 1);
+  auto sim = std::make_unique<SimState>();
+  SceneSpec& sc = sim->scene;
+
+  const auto dim = opt.integer("dim");
+  if (!dim) throw OptionError("missing required option 'dim' (1, 2 or 3)");
+  if (*dim < 1 || *dim > 3) opt.fail("dim", "must be 1, 2 or 3, got " + std::to_string(*dim));
+  sc.dim = static_cast<int>(*dim);
+
+  const std::string stem = std::filesystem::path(ctx.config.path).stem().string();
+  sim->name = opt.string("name").value_or(is_file_stem(stem) ? stem : "run");
+  if (!is_file_stem(sim->name))
+    opt.fail("name", "'" + sim->name + "' names the output files: use letters, digits, '-', '_' and '.'");
+  sc.kernel = opt.choice<KernelKind>("kernel", {{"cubic-spline", KernelKind::CubicSpline}}).value_or(sc.kernel);
+  sc.hdx = opt.number("hdx", sc.hdx, Range::positive());
+  sc.cfl = opt.number("cfl", sc.cfl, Range::fraction());
+  sc.dt = opt.number("dt", 0.0, Range::positive());
+  sc.t_end = opt.number("t_end", 0.0, Range::positive());
+  sc.max_steps = static_cast<long>(opt.integer("max_steps", Range::at_least(1)).value_or(0));
+  if (sc.t_end == 0 && sc.max_steps == 0)
+    throw OptionError("needs 't_end' (the simulated time to reach) or 'max_steps'");
+  sc.gravity = opt.vector("gravity", sc.dim).value_or(sc.gravity);
+  read_viscosity(opt, sc.viscosity);
+  read_correction(opt, sc.correction);
+  sc.contact = opt.choice<ContactMode>("contact", {{"compression-only", ContactMode::CompressionOnly},
+                                                   {"continuum", ContactMode::Continuum}})
+                   .value_or(sc.contact);
+  read_output(opt, sc.output);
+  opt.finish();
+
+  sim->id = static_cast<int>(ctx.sims.size());
+  sim->site = where(L);
+  // Every option given here maps to this call, for SceneErrors from the engine.
+  lua_pushnil(L);
+  while (lua_next(L, 1)) {
+    lua_pop(L, 1);
+    sim->option_sites[lua_tostring(L, -1)] = sim->site;  // finish() ensured string keys
+  }
+  ctx.sims.push_back(std::move(sim));
+  new_handle<SimulationHandle>(L, simulation_type, static_cast<int>(ctx.sims.size() - 1));
+  return 1;
+}
+
+// The call site that set `option` ("viscosity.alpha", "bodies[0].dx"), trying
+// ever shorter prefixes, else the sph.simulation call.
+std::string site_for(const SimState& sim, std::string option) {
+  while (!option.empty()) {
+    if (auto it = sim.option_sites.find(option); it != sim.option_sites.end()) return it->second;
+    const auto cut = option.find_last_of(".[");
+    if (cut == std::string::npos) break;
+    option.resize(cut);
+  }
+  return sim.site;
+}
+
+// Hands the particle arrays to the engine; the deck-side scene keeps the rest.
+SceneSpec take_scene(SimState& sim) {
+  std::vector<BodySpec> bodies = std::move(sim.scene.bodies);
+  sim.scene.bodies.clear();
+  SceneSpec scene = sim.scene;
+  for (const BodySpec& b : bodies) sim.scene.bodies.push_back({b.name, b.material, b.dx, {}, {}, b.fixed});
+  scene.bodies = std::move(bodies);
+  return scene;
+}
+
+void push_stats(lua_State* L, const RunStats& s) {
+  lua_createtable(L, 0, 8);
+  lua_pushnumber(L, s.wall_time_s);
+  lua_setfield(L, -2, "wall_time_s");
+  lua_pushinteger(L, static_cast<lua_Integer>(s.steps));
+  lua_setfield(L, -2, "steps");
+  lua_pushinteger(L, static_cast<lua_Integer>(s.particles));
+  lua_setfield(L, -2, "particles");
+  lua_pushnumber(L, s.particle_steps_per_second);
+  lua_setfield(L, -2, "particle_steps_per_second");
+  lua_pushnumber(L, s.pair_interactions_per_second);
+  lua_setfield(L, -2, "pair_interactions_per_second");
+  lua_pushnumber(L, s.t_final);
+  lua_setfield(L, -2, "t_final");
+  lua_pushstring(L, s.stop_reason.c_str());
+  lua_setfield(L, -2, "stop_reason");
+  lua_createtable(L, 0, static_cast<int>(s.pass_time_s.size()));
+  for (const auto& [pass, seconds] : s.pass_time_s) {
+    lua_pushnumber(L, seconds);
+    lua_setfield(L, -2, pass.c_str());
+  }
+  lua_setfield(L, -2, "pass_time_s");
+}
+
+int sim_run(lua_State* L) {
+  DeckContext& ctx = DeckContext::get(L);
+  SimState& sim = self(L, "run");
+  if (lua_gettop(L) != 1) throw OptionError("takes no arguments");
+  if (sim.run_started) throw OptionError("was already called for this simulation (a simulation runs once)");
+  check_overrides_consumed(ctx);  // before anything runs
+  if (sim.scene.bodies.empty()) throw OptionError("the simulation has no bodies (add them with sim:body{...})");
+  sim.run_started = true;
+
+  SceneSpec scene = take_scene(sim);
+  scene.output.dir = ctx.config.dry_run ? std::string() : ctx.config.out_dir;  // a dry run writes nothing
+  scene.output.name = sim.name;
+  scene.output.progress = scene.output.progress || ctx.config.progress;
+  try {
+    sim.engine = Simulation::create(std::move(scene));
+  } catch (const SceneError& e) {
+    throw DeckError(ErrorKind::Option, site_for(sim, e.option) + "option '" + e.option + "': " + e.what());
+  }
+
+  if (ctx.config.dry_run) {
+    std::string text = sim.engine->describe();
+    if (!text.empty() && text.back() != '\n') text += '\n';
+    ctx.out << text << std::flush;
+    ctx.dry_run_done = true;
+    throw DryRunStop{};
+  }
+
+  install_hooks(ctx, sim);
+  ctx.record.run_attempted = true;
+  ctx.record.stats.reset();
+  ctx.record.run_error.clear();
+  RunStats stats;
+  try {
+    ActiveThread active(ctx, L);  // callbacks run on this thread
+    stats = sim.engine->run();
+  } catch (const std::exception& e) {
+    // A callback's error may reach us rewrapped by the engine: report the original.
+    if (!sim.hook_error.empty()) {
+      ctx.record.run_error = sim.hook_error;
+      throw DeckError(ErrorKind::Script, sim.hook_error);
+    }
+    ctx.record.run_error = e.what();
+    if (dynamic_cast<const RunError*>(&e)) throw DeckError(ErrorKind::Run, where(L) + "sim:run: " + e.what());
+    throw;
+  }
+  ctx.record.stats = stats;
+  push_stats(L, stats);
+  return 1;
+}
+
+Simulation& engine_of(SimState& sim, const char* method) {
+  if (!sim.engine) throw OptionError(std::string("sim:") + method + "() is available only after sim:run()");
+  return *sim.engine;
+}
+
+// sim:series(name) -> t, v
+int sim_series(lua_State* L) {
+  SimState& sim = self(L, "series");
+  const auto& all = engine_of(sim, "series").series();
+  if (lua_type(L, 2) != LUA_TSTRING)
+    throw OptionError("argument #1 must be the series name (a string), got " + type_name(L, 2));
+  const std::string name = lua_tostring(L, 2);
+  const auto it = all.find(name);
+  if (it == all.end()) {
+    std::vector<std::string> names;
+    for (const auto& entry : all) names.push_back(entry.first);
+    throw OptionError("no series '" + name + "' was recorded " + suggestion(name, names));
+  }
+  push_array(L, it->second.t);
+  push_array(L, it->second.value);
+  return 2;
+}
+
+int sim_state(lua_State* L) {
+  SimState& sim = self(L, "state");
+  push_view(L, sim.id, &engine_of(sim, "state").state());
+  return 1;
+}
+
+// sim:report(name, value): a metric for summary.json
+int sim_report(lua_State* L) {
+  DeckContext& ctx = DeckContext::get(L);
+  self(L, "report");
+  if (lua_type(L, 2) != LUA_TSTRING || lua_rawlen(L, 2) == 0)
+    throw OptionError("argument #1 must be the metric's name (a non-empty string), got " + type_name(L, 2));
+  ctx.record.metrics[lua_tostring(L, 2)] = to_number(L, 3, "argument #2 (the metric's value)");
+  return 0;
+}
+
+int sim_tostring(lua_State* L) {
+  const SimState& sim = self(L, "tostring");
+  lua_pushstring(L, fmt::format("simulation '{}' ({}-D, {} bodies)", sim.name, sim.scene.dim, sim.scene.bodies.size()).c_str());
+  return 1;
+}
+
+int sim_field(lua_State* L) {
+  const SimState& sim = self(L, "name");
+  const std::string key = lua_tostring(L, 2);
+  if (key == "name") lua_pushstring(L, sim.name.c_str());
+  else if (key == "dim") lua_pushinteger(L, sim.scene.dim);
+  else return 0;
+  return 1;
+}
+
+const BodyHandle& body_self(lua_State* L) {
+  return check_handle<BodyHandle>(L, 1, body_type, "self", "a body (from sim:body)");
+}
+
+int body_field(lua_State* L) {
+  const BodyHandle& b = body_self(L);
+  const BodySpec& spec = DeckContext::get(L).sim(b.sim).scene.bodies.at(static_cast<std::size_t>(b.index));
+  const std::string key = lua_tostring(L, 2);
+  if (key == "name") lua_pushstring(L, spec.name.c_str());
+  else if (key == "index") lua_pushinteger(L, b.index + 1);
+  else return 0;
+  return 1;
+}
+
+int body_tostring(lua_State* L) {
+  const BodyHandle& b = body_self(L);
+  const BodySpec& spec = DeckContext::get(L).sim(b.sim).scene.bodies.at(static_cast<std::size_t>(b.index));
+  lua_pushstring(L, ("body '" + spec.name + "'").c_str());
+  return 1;
+}
+
+}  // namespace
+
+void register_simulation(lua_State* L, int sph) {
+  static const luaL_Reg sim_meta[] = {{"__tostring", guarded<"tostring", sim_tostring>}, {nullptr, nullptr}};
+  static const luaL_Reg sim_methods[] = {
+      {"body", guarded<"sim:body", sim_body>},
+      {"on_step", guarded<"sim:on_step", sim_on_step>},
+      {"run", guarded<"sim:run", sim_run>},
+      {"series", guarded<"sim:series", sim_series>},
+      {"state", guarded<"sim:state", sim_state>},
+      {"report", guarded<"sim:report", sim_report>},
+      {nullptr, nullptr}};
+  define_type(L, simulation_type, "simulation", sim_meta, sim_methods, sim_field, {"dim", "name"});
+
+  static const luaL_Reg body_meta[] = {{"__tostring", guarded<"tostring", body_tostring>}, {nullptr, nullptr}};
+  define_type(L, body_type, "body", body_meta, nullptr, body_field, {"index", "name"});
+
+  lua_pushcfunction(L, (guarded<"sph.simulation", simulation>));
+  lua_setfield(L, sph, "simulation");
+}
+
+}  // namespace sphlua::lua

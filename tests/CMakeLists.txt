@@ -1,0 +1,21 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# Engine unit and physics tests: Catch2, one ctest entry per TEST_CASE.
+file(GLOB SPHLUA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(unit_tests ${SPHLUA_UNIT_TESTS})
+target_link_libraries(unit_tests PRIVATE sphlua_engine hdf5::hdf5 Catch2::Catch2)
+catch_discover_tests(unit_tests TEST_PREFIX "unit: ")
+
+# Lua-layer tests (binding, option checking, decks end to end).
+file(GLOB SPHLUA_LUA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/*.cpp)
+if(SPHLUA_LUA_TESTS)
+  add_executable(lua_tests ${SPHLUA_LUA_TESTS})
+  target_link_libraries(lua_tests PRIVATE sphlua_lua Catch2::Catch2)
+  target_compile_definitions(lua_tests PRIVATE
+    SPHLUA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPHLUA_EXE="$<TARGET_FILE:sphlua>")
+  catch_discover_tests(lua_tests TEST_PREFIX "lua: ")
+endif()
+
+# Deck-level regression tests (run the executable on decks).
+include(${CMAKE_CURRENT_SOURCE_DIR}/regression/decks.cmake OPTIONAL)
