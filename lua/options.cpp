@@ -220,17 +220,17 @@ void OptionReader::finish() {
   if (!unknown.empty()) {
     std::sort(unknown.begin(), unknown.end());  // table order is random between runs
     std::string message = "unknown option '" + unknown.front() + "'";
-    if (!path_.empty()) message += " in '" + path_ + "'";
-    message += " " + suggestion(unknown.front(), known_);
+    if (!path_.empty()) message.append(" in '").append(path_).append("'");
+    message.append(" ").append(suggestion(unknown.front(), known_));
     if (unknown.size() > 1) {
       message += "; also unknown:";
-      for (std::size_t i = 1; i < unknown.size(); ++i) message += " '" + unknown[i] + "'";
+      for (std::size_t i = 1; i < unknown.size(); ++i) message.append(" '").append(unknown[i]).append("'");
     }
     throw OptionError(message);
   }
   if (stray_positional) {
     std::string message = positional_ ? "unexpected non-name key" : "unexpected value without a name";
-    if (!path_.empty()) message += " in '" + path_ + "'";
+    if (!path_.empty()) message.append(" in '").append(path_).append("'");
     throw OptionError(message + " (options are written name = value)");
   }
 }

@@ -47,18 +47,16 @@ ParamValue parse_override(lua_State* L, const std::string& name, const ParamValu
   }
   if (std::holds_alternative<std::string>(fallback)) return text;
 
-  // Numbers are parsed the way Lua reads them (so 1e3, 0x10 work as in a deck).
-  const bool integer_default = std::holds_alternative<long long>(fallback);
+  // Numbers are parsed the way Lua reads them (1e3 and 0x10 work as in a deck).
+  // An integer stays an integer (n=300 can drive a loop); 12.5 overrides 10.
   if (text.empty() || lua_stringtonumber(L, text.c_str()) == 0)
-    throw OptionError(given + (integer_default ? "expected an integer" : "expected a number") +
-                      " (the default is a number)");
-  int is_int = 0;
-  const lua_Integer i = lua_tointegerx(L, -1, &is_int);
-  const double d = lua_tonumber(L, -1);
+    throw OptionError(given + "expected a number (the default is a number)");
+  ParamValue v = lua_isinteger(L, -1) ? ParamValue(static_cast<long long>(lua_tointeger(L, -1)))
+                                      : ParamValue(static_cast<double>(lua_tonumber(L, -1)));
   lua_pop(L, 1);
-  if (!integer_default) return d;
-  if (!is_int) throw OptionError(given + "expected an integer (the default is an integer)");
-  return static_cast<long long>(i);
+  if (std::holds_alternative<double>(fallback) && std::holds_alternative<long long>(v))
+    return static_cast<double>(std::get<long long>(v));  // v0 = 10.0 stays a float
+  return v;
 }
 
 void push_value(lua_State* L, const ParamValue& v) {

@@ -124,9 +124,21 @@ int simulation(lua_State* L) {
   return 1;
 }
 
-// The call site that set `option` ("viscosity.alpha", "bodies[0].dx"), trying
-// ever shorter prefixes, else the sph.simulation call.
-std::string site_for(const SimState& sim, std::string option) {
+// The call site that set the option a SceneError names. The engine names
+// material and body options bare ("rho0", "dx") and says whose they are in the
+// message ("material 'al': ..."), so that is tried first; otherwise the option
+// path ("viscosity.alpha", "output.fields") and its ever shorter prefixes; else
+// the sph.simulation call.
+std::string site_for(const SimState& sim, std::string option, const std::string& message) {
+  for (const char* owner : {"material", "body"}) {
+    const std::string prefix = std::string(owner) + " '";
+    if (message.rfind(prefix, 0) != 0) continue;
+    const auto end = message.find('\'', prefix.size());
+    if (end == std::string::npos) continue;
+    const std::string key = (std::string(owner) == "material" ? "materials." : "bodies.") +
+                            message.substr(prefix.size(), end - prefix.size());
+    if (auto it = sim.option_sites.find(key); it != sim.option_sites.end()) return it->second;
+  }
   while (!option.empty()) {
     if (auto it = sim.option_sites.find(option); it != sim.option_sites.end()) return it->second;
     const auto cut = option.find_last_of(".[");
@@ -186,7 +198,7 @@ int sim_run(lua_State* L) {
   try {
     sim.engine = Simulation::create(std::move(scene));
   } catch (const SceneError& e) {
-    throw DeckError(ErrorKind::Option, site_for(sim, e.option) + "option '" + e.option + "': " + e.what());
+    throw DeckError(ErrorKind::Option, site_for(sim, e.option, e.what()) + "option '" + e.option + "': " + e.what());
   }
 
   if (ctx.config.dry_run) {

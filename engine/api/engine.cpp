@@ -210,11 +210,10 @@ double Engine<D>::next_dt() const {
   const Real alpha = scene_.viscosity.alpha, beta = scene_.viscosity.beta;
   Real dt = std::numeric_limits<Real>::infinity();
   for (std::size_t i = 0; i < P_.size(); ++i) {
-    if (P_.fixed[i]) continue;
     Real denom = P_.c[i] + P_.v[i].norm();
     if (av) denom += 1.2 * (alpha * P_.c[i] + beta * P_.mu_max[i]);
     dt = std::min(dt, scene_.cfl * P_.h[i] / denom);
-    const Real acc = P_.a[i].norm();
+    const Real acc = P_.fixed[i] ? 0.0 : P_.a[i].norm();  // a fixed particle's a is not applied
     if (acc > 0) dt = std::min(dt, 0.25 * std::sqrt(P_.h[i] / acc));
   }
   return dt;

@@ -14,6 +14,9 @@
 //   correction pass: a^{n+1}, de
 //   e^{n+1}   = e^n + dt [ (de_old + de_new)/2 + de ] + deviatoric work
 //   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}
+// Fixed particles have prescribed motion (v constant, x follows it) but
+// their density, energy and stress evolve like everyone else's: a clamped
+// root carries stress, and a fixed wall pushes back with its own pressure.
 #pragma once
 #include <vector>
 
@@ -44,7 +47,6 @@ class Leapfrog {
     pipe.run(Stage::Neighbours, ctx);
     pipe.run(Stage::Pair1, ctx);
     for (std::size_t i = 0; i < n; ++i) {
-      if (P.fixed[i]) continue;
       P.rho[i] += dt * P.drho[i];
       P.e[i] += dt * P.de_old[i];  // predictor for an EOS that depends on e
     }
@@ -54,11 +56,10 @@ class Leapfrog {
     pipe.run(Stage::Pair2, ctx);
     pipe.run(Stage::Correction, ctx);
     for (std::size_t i = 0; i < n; ++i) {
-      if (P.fixed[i]) continue;
       // e holds e^n + dt de_old + deviatoric work: make the pressure and AV
       // work time-centred and add the rest.
       P.e[i] += dt * (0.5 * (P.de_new[i] - P.de_old[i]) + P.de[i]);
-      P.v[i] += half * P.a[i];
+      if (!P.fixed[i]) P.v[i] += half * P.a[i];
     }
   }
 };

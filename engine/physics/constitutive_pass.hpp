@@ -57,7 +57,6 @@ class StrengthPass final : public Pass<D> {
     auto& P = ctx.P;
     const Real dt = ctx.dt;
     for (int i : idx_) {
-      if (P.fixed[i]) continue;
       const Mat3 L3 = embed<D>(P.L[i]);
       const Mat3 S0 = P.S[i];
       Mat3 S1 = jaumann_update(S0, L3, mu_, dt);

@@ -1,0 +1,345 @@
+// The deck API in process (DeckRunner): parameters, shapes, bodies, callbacks,
+// results after the run, and the errors of each.
+#include <catch2/catch.hpp>
+
+#include "support.hpp"
+
+using Catch::Matchers::Contains;
+using sphlua::lua::ErrorKind;
+using test::bar_1d;
+using test::run_deck;
+using test::run_text;
+
+namespace {
+
+// Asserts that the deck failed with kind `kind` and returns its message.
+std::string failure(const test::DeckOutcome& o, ErrorKind kind = ErrorKind::Option) {
+  INFO(o.message);
+  CHECK_FALSE(o.ok);
+  CHECK(static_cast<int>(o.kind) == static_cast<int>(kind));
+  return o.message;
+}
+
+}  // namespace
+
+TEST_CASE("parameters take their defaults and the command line's overrides", "[params]") {
+  auto o = run_deck("tests/lua/decks/tiny.lua");
+  REQUIRE(o.ok);
+  CHECK(std::get<long long>(o.record.parameters.at("v0")) == 10);
+  CHECK(o.record.metrics.at("v0") == 10.0);
+
+  o = run_deck("tests/lua/decks/tiny.lua", test::with({{"v0", "20"}, {"steps", "4"}, {"av", "false"}, {"tag", "a b"}}));
+  REQUIRE(o.ok);
+  CHECK(std::get<long long>(o.record.parameters.at("v0")) == 20);
+  CHECK(std::get<bool>(o.record.parameters.at("av")) == false);
+  CHECK(std::get<std::string>(o.record.parameters.at("tag")) == "a b");
+  CHECK(o.record.metrics.at("v0") == 20.0);
+  CHECK(o.record.metrics.at("steps") == 4.0);
+  REQUIRE(o.record.stats.has_value());
+  CHECK(o.record.stats->steps == 4);
+}
+
+TEST_CASE("a number override of an integer default may be fractional", "[params]") {
+  const auto o = run_deck("tests/lua/decks/tiny.lua", test::with({{"v0", "12.5"}, {"steps", "2"}}));
+  REQUIRE(o.ok);
+  CHECK(std::get<double>(o.record.parameters.at("v0")) == 12.5);
+}
+
+TEST_CASE("parameter errors", "[params]") {
+  CHECK_THAT(failure(run_text("twice.lua", "sph.params{ a = 1 }\nsph.params{ b = 2 }\n")),
+             Contains("twice.lua:2: sph.params: may be called only once (parameters were declared at"));
+  CHECK_THAT(failure(run_text("undeclared.lua", "local p = sph.params{ v0 = 1 }\nlocal x = p.v00\n")),
+             Contains("undeclared.lua:2: sph.params: unknown parameter 'v00' (did you mean 'v0'? known: v0)"));
+  CHECK_THAT(failure(run_text("table.lua", "sph.params{ v = {1, 2} }\n")),
+             Contains("parameter 'v' has a default of type table"));
+  CHECK_THAT(failure(run_text("dup.lua", "sph.params{ v = 1 }\n", test::with({{"v", "1"}, {"v", "2"}}))),
+             Contains("parameter 'v' is given twice"));
+  CHECK_THAT(failure(run_text("bool.lua", "sph.params{ av = true }\n", test::with({{"av", "yes"}}))),
+             Contains("'av=yes': expected true or false"));
+  // A deck without sph.params and without a run: the overrides are still refused.
+  CHECK_THAT(failure(run_text("none.lua", "local x = 1\n", test::with({{"v", "1"}})), ErrorKind::Usage),
+             Contains("never calls sph.params"));
+}
+
+TEST_CASE("a callback's series and the final state are readable after the run", "[hooks]") {
+  const auto o = run_text("series.lua", std::string(bar_1d) + R"(
+local calls = 0
+sim:on_step{ every = 1, fn = function(s)
+  calls = calls + 1
+  s:record("step", s.step)
+  s:record("mass", s:sum("m", bar))
+end }
+sim:run()
+local t, v = sim:series("step")
+assert(#t == #v and #t == calls, "one record per call")
+for i = 2, #t do assert(t[i] >= t[i - 1]) end
+local s = sim:state()
+sim:report("calls", calls)
+sim:report("last_step", v[#v])
+sim:report("final_step", s.step)
+sim:report("count", s:count("bar"))
+sim:report("first3", #s:values("x", { body = bar, first = 1, count = 3 }))
+sim:report("p_len", #s:momentum())
+)");
+  REQUIRE(o.ok);
+  const auto& m = o.record.metrics;
+  CHECK(m.at("calls") >= 4);
+  CHECK(m.at("final_step") == 4);
+  CHECK(m.at("last_step") == 4);
+  CHECK(m.at("count") == 10);
+  CHECK(m.at("first3") == 3);
+  CHECK(m.at("p_len") == 3);
+}
+
+TEST_CASE("errors inside callbacks carry the callback's file:line", "[hooks]") {
+  auto msg = failure(run_text("cb_lua.lua", std::string(bar_1d) + R"(
+sim:on_step{ function(s)
+  error("deliberate")
+end }
+sim:run()
+)"),
+                     ErrorKind::Script);
+  CHECK_THAT(msg, Contains("cb_lua.lua:7: deliberate"));
+  CHECK_THAT(msg, Contains("stack traceback"));
+
+  // A binding error inside a callback: a clean message at the callback's line.
+  msg = failure(run_text("cb_api.lua", std::string(bar_1d) + R"(
+sim:on_step{ function(s) return s:kinetic_energy("nobody") end }
+sim:run()
+)"),
+                ErrorKind::Script);
+  CHECK_THAT(msg, Contains("cb_api.lua:6: s:kinetic_energy: unknown body 'nobody' (known: bar)"));
+  CHECK_THAT(msg, !Contains("stack traceback"));
+
+  msg = failure(run_text("cb_field.lua", std::string(bar_1d) + R"(
+sim:on_step{ function(s) return s:max("rhoo") end }
+sim:run()
+)"),
+                ErrorKind::Script);
+  CHECK_THAT(msg, Contains("cb_field.lua:6: s:max: unknown field 'rhoo' (did you mean 'rho'?"));
+}
+
+TEST_CASE("a view kept beyond its callback is refused", "[hooks]") {
+  const auto msg = failure(run_text("stale.lua", std::string(bar_1d) + R"(
+local kept
+sim:on_step{ function(s) kept = s end }
+sim:run()
+local t = kept.time
+)"));
+  CHECK_THAT(msg, Contains("stale.lua:9:"));
+  CHECK_THAT(msg, Contains("callback that has returned"));
+}
+
+TEST_CASE("a callback can stop the run", "[hooks]") {
+  const auto o = run_text("stop.lua", std::string(bar_1d) + R"(
+sim:on_step{ function(s) if s.step >= 2 then s:stop("enough") end end }
+local stats = sim:run()
+sim:report("steps", stats.steps)
+assert(stats.stop_reason == "enough", stats.stop_reason)
+)");
+  REQUIRE(o.ok);
+  CHECK(o.record.metrics.at("steps") == 2);
+}
+
+TEST_CASE("on_step options are checked", "[hooks]") {
+  CHECK_THAT(failure(run_text("every.lua", std::string(bar_1d) + "sim:on_step{ every = 0, function() end }\n")),
+             Contains("every.lua:5: sim:on_step: option 'every' must be >= 1, got 0"));
+  CHECK_THAT(failure(run_text("nofn.lua", std::string(bar_1d) + "sim:on_step{ every = 2 }\n")),
+             Contains("expects a function"));
+  CHECK_THAT(failure(run_text("evry.lua", std::string(bar_1d) + "sim:on_step{ evry = 2, function() end }\n")),
+             Contains("unknown option 'evry' (did you mean 'every'?"));
+}
+
+TEST_CASE("--dry-run describes the scene and ends the deck at sim:run", "[run]") {
+  test::DeckOptions options;
+  options.dry_run = true;
+  const auto o = run_deck("tests/lua/decks/tiny.lua", options);
+  REQUIRE(o.ok);
+  CHECK_THAT(o.out, Contains("left"));
+  CHECK(o.record.metrics.empty());  // nothing after sim:run() ran
+  CHECK_FALSE(o.record.run_attempted);
+}
+
+TEST_CASE("results before the run, and running twice, are errors", "[run]") {
+  CHECK_THAT(failure(run_text("early.lua", std::string(bar_1d) + "sim:series('x')\n")),
+             Contains("early.lua:5: sim:series: sim:series() is available only after sim:run()"));
+  CHECK_THAT(failure(run_text("twice.lua", std::string(bar_1d) + "sim:run()\nsim:run()\n")),
+             Contains("twice.lua:6: sim:run: was already called"));
+  CHECK_THAT(failure(run_text("late.lua", std::string(bar_1d) + "sim:run()\nsim:on_step{ function() end }\n")),
+             Contains("late.lua:6: sim:on_step: callbacks must be registered before sim:run()"));
+  CHECK_THAT(failure(run_text("noseries.lua", std::string(bar_1d) + "sim:run()\nsim:series('kee')\n")),
+             Contains("no series 'kee' was recorded (none known)"));
+}
+
+TEST_CASE("simulation options are checked", "[options]") {
+  const auto sim = [](const std::string& options) {
+    return failure(run_text("sim.lua", "\nsph.simulation{ " + options + " }\n"));
+  };
+  CHECK_THAT(sim("dim = 4, t_end = 1"), Contains("sim.lua:2: sph.simulation: option 'dim' must be 1, 2 or 3, got 4"));
+  CHECK_THAT(sim("t_end = 1"), Contains("missing required option 'dim'"));
+  CHECK_THAT(sim("dim = 1"), Contains("needs 't_end'"));
+  CHECK_THAT(sim("dim = 1, t_end = 0"), Contains("option 't_end' must be > 0, got 0"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, hdx = 0"), Contains("option 'hdx' must be > 0, got 0"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, cfl = 1.2"), Contains("option 'cfl' must be in (0, 1], got 1.2"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, hxd = 1.2"), Contains("unknown option 'hxd' (did you mean 'hdx'?"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, kernel = 'wendland'"), Contains("must be one of 'cubic-spline'"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, correction = 'shaw-reed'"), Contains("(did you mean 'shaw-reid'?)"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, correction = { lambda = 1 }"), Contains("missing required option 'correction.kind'"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, viscosity = 1"), Contains("option 'viscosity' must be false or a table"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, viscosity = { eta = -1 }"), Contains("option 'viscosity.eta' must be > 0"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, output = { every = 1, feilds = {} }"),
+             Contains("unknown option 'feilds' in 'output' (did you mean 'fields'?"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, output = { fields = { 'rho', 3 } }"), Contains("element 2 is a number"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, name = 'a/b'"), Contains("names the output files"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, 7"), Contains("unexpected value without a name"));
+  CHECK_THAT(failure(run_text("notable.lua", "sph.simulation('x')\n")), Contains("expects a table of options"));
+}
+
+TEST_CASE("valid option spellings are accepted", "[options]") {
+  const auto o = run_text("good.lua", R"(
+local sim = sph.simulation{ dim = 2, name = "g", kernel = "cubic-spline", hdx = 1.2, cfl = 0.25, dt = 1e-8,
+  t_end = 1e-6, max_steps = 3, gravity = { 0, -9.81 }, viscosity = { alpha = 0.5, beta = 0, eta = 0.05 },
+  correction = { kind = "shaw-reid", lambda = 0.5 }, contact = "continuum",
+  output = { every = 1e-7, fields = { "rho", "p" }, progress = false } }
+local sim2 = sph.simulation{ dim = 3, t_end = 1, viscosity = false, correction = "shaw-reid" }
+assert(sim.name == "g" and sim.dim == 2 and sim2.name == "good")
+)");
+  INFO(o.message);
+  CHECK(o.ok);
+}
+
+TEST_CASE("material options are checked per EOS and strength kind", "[options]") {
+  const auto mat = [](const std::string& options) {
+    return failure(run_text("mat.lua", "sph.material{ name = 'm', rho0 = 1000, " + options + " }\n"));
+  };
+  CHECK_THAT(mat("eos = { kind = 'linear', K = -1 }"), Contains("mat.lua:1: sph.material: option 'eos.K' must be > 0"));
+  CHECK_THAT(mat("eos = { kind = 'linear' }"), Contains("missing required option 'eos.K'"));
+  CHECK_THAT(mat("eos = { kind = 'ideal-gas' }"), Contains("option 'eos.kind' must be one of 'linear', 'mie-grueneisen'"));
+  CHECK_THAT(mat("eos = { kind = 'mie-grueneisen', C = 5000, S = 1.5, Gamma = 2, tension = 'square' }"),
+             Contains("option 'eos.tension' must be one of 'linear', 'cubic'"));
+  CHECK_THAT(mat("eos = { kind = 'mie-grueneisen', C = 5000, S = 1.5, Gamma = 2, K = 1 }"),
+             Contains("option 'eos.K' applies to kind 'linear' only"));
+  CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'elastic', mu = -2 }"),
+             Contains("option 'strength.mu' must be > 0, got -2"));
+  CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'von-mises', mu = 2 }"),
+             Contains("missing required option 'strength.yield'"));
+  CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'elastic', mu = 2, yield = 1 }"),
+             Contains("option 'strength.yield' applies to kind 'von-mises' only"));
+  CHECK_THAT(mat("eos = 'linear'"), Contains("option 'eos' must be a table, got string"));
+  CHECK_THAT(mat(""), Contains("missing required option 'eos'"));
+  CHECK_THAT(failure(run_text("dup.lua", "local eos = { kind = 'linear', K = 1 }\n"
+                                         "sph.material{ name = 'm', rho0 = 1, eos = eos }\n"
+                                         "sph.material{ name = 'm', rho0 = 1, eos = eos }\n")),
+             Contains("dup.lua:3: sph.material: option 'name' 'm' is already used by the material declared at"));
+  const auto ok = run_text("mat_ok.lua", R"(
+local m = sph.material{ name = "steel", rho0 = 7850,
+  eos = { kind = "mie-grueneisen", C = 4570, S = 1.49, Gamma = 1.93, tension = "cubic" },
+  strength = { kind = "von-mises", mu = 81.8e9, yield = 350e6 } }
+assert(m.name == "steel" and m.rho0 == 7850 and tostring(m) == "material 'steel'")
+)");
+  INFO(ok.message);
+  CHECK(ok.ok);
+}
+
+TEST_CASE("shapes check their options and combine by + and -", "[geometry]") {
+  const auto o = run_text("shapes.lua", R"(
+local al = sph.material{ name = "al", rho0 = 2700, eos = { kind = "linear", K = 70e9 } }
+local sim = sph.simulation{ dim = 2, max_steps = 1 }
+local plate = sph.rectangle{ min = { 0, 0 }, max = { 0.01, 0.01 } }
+local hole = sph.disc{ center = { 0.005, 0.005 }, radius = 0.002 }
+local round = sph.predicate{ min = { 0.02, 0 }, max = { 0.03, 0.01 },
+                             inside = function(x, y) return (x - 0.025)^2 + (y - 0.005)^2 < 0.005^2 end }
+local a = sim:body{ name = "plate", material = al, shape = plate - hole, dx = 0.001 }
+local b = sim:body{ name = "pair", material = al, shape = sph.union{ round, sph.ring{ center = { 0.05, 0 }, inner = 0.001, outer = 0.003 } },
+                    dx = 0.001, velocity = function(x, y) return 1, -1 end }
+local c = sim:body{ name = "both", material = al, shape = sph.difference(plate + hole, hole), dx = 0.001,
+                    origin = { 0.0005, 0.0005 }, fixed = true }
+assert(plate.dim == 2 and plate.kind == "rectangle")
+local lo, hi = plate:bounds()
+assert(lo[1] == 0 and hi[2] == 0.01)
+assert(tostring(a) == "body 'plate'" and a.index == 1 and b.index == 2)
+local d3 = sph.box{ min = { 0, 0, 0 }, max = { 1, 1, 1 } } + sph.sphere{ center = { 2, 0, 0 }, radius = 1 }
+  - sph.cylinder{ base = { 0, 0, 0 }, axis = { 0, 0, 2 }, radius = 0.1, length = 1 }
+assert(d3.dim == 3)
+sph.segment{ from = 0, to = 1 }
+)");
+  INFO(o.message);
+  CHECK(o.ok);
+
+  const auto shape = [](const std::string& code) { return failure(run_text("shape.lua", code + "\n")); };
+  CHECK_THAT(shape("sph.disc{ center = { 0, 0 }, radius = 0 }"), Contains("shape.lua:1: sph.disc: option 'radius' must be > 0"));
+  CHECK_THAT(shape("sph.disc{ centre = { 0, 0 }, radius = 1 }"), Contains("missing required option 'center'"));
+  CHECK_THAT(shape("sph.disc{ center = { 0, 0 }, radius = 1, centre = 1 }"),
+             Contains("unknown option 'centre' (did you mean 'center'?"));
+  CHECK_THAT(shape("sph.rectangle{ min = { 0, 1 }, max = { 1, 0 } }"), Contains("option 'max' must exceed 'min'"));
+  CHECK_THAT(shape("sph.box{ min = { 0, 0 }, max = { 1, 1 } }"),  // a 3-D box needs z too
+             Contains("option 'max' must exceed 'min' in every coordinate (coordinate 3: min 0 >= max 0)"));
+  CHECK_THAT(shape("sph.ring{ center = { 0, 0 }, inner = 2, outer = 1 }"), Contains("option 'outer' must exceed 'inner'"));
+  CHECK_THAT(shape("sph.segment{ from = 1, to = 0 }"), Contains("option 'to' must exceed 'from'"));
+  CHECK_THAT(shape("sph.cylinder{ base = { 0 }, axis = { 0, 0, 0 }, radius = 1, length = 1 }"),
+             Contains("option 'axis' must not be the zero vector"));
+  CHECK_THAT(shape("local x = sph.disc{ center = { 0 }, radius = 1 } + sph.sphere{ center = { 0 }, radius = 1 }"),
+             Contains("shape.lua:1: shape + shape: cannot combine a 2-D disc with a 3-D sphere"));
+  CHECK_THAT(shape("sph.union{ sph.disc{ center = { 0 }, radius = 1 }, 3 }"),
+             Contains("sph.union: element 2 must be a shape"));
+  CHECK_THAT(shape("sph.difference(sph.disc{ center = { 0 }, radius = 1 })"), Contains("expects two shapes"));
+  CHECK_THAT(shape("sph.predicate{ min = { 0 }, max = { 1, 1 }, inside = function() return true end }"),
+             Contains("option 'max' has 2 components but 'min' has 1"));
+  CHECK_THAT(shape("sph.predicate{ min = { 0 }, max = { 1 }, inside = true }"),
+             Contains("option 'inside' must be a function"));
+}
+
+TEST_CASE("body options are checked", "[geometry]") {
+  const std::string head = R"(local al = sph.material{ name = "al", rho0 = 2700, eos = { kind = "linear", K = 70e9 } }
+local sim = sph.simulation{ dim = 1, max_steps = 1 }
+local seg = sph.segment{ from = 0, to = 0.01 }
+)";
+  const auto body = [&](const std::string& code) { return failure(run_text("body.lua", head + code + "\n")); };
+  CHECK_THAT(body("sim:body{ name = 'b', material = al, shape = seg, dx = -1 }"),
+             Contains("body.lua:4: sim:body: option 'dx' must be > 0, got -1"));
+  CHECK_THAT(body("sim:body{ name = 'b', material = seg, shape = seg, dx = 1e-3 }"),
+             Contains("option 'material' must be a material from sph.material, got shape"));
+  CHECK_THAT(body("sim:body{ name = 'b', material = al, dx = 1e-3 }"), Contains("missing required option 'shape'"));
+  CHECK_THAT(body("sim:body{ name = 'b', material = al, shape = sph.disc{ center = { 0 }, radius = 1 }, dx = 1e-3 }"),
+             Contains("option 'shape' is a 2-D disc, but the simulation has dim = 1"));
+  CHECK_THAT(body("sim:body{ name = 'b', material = al, shape = seg, dx = 1e-3, velocity = { 1, 2 } }"),
+             Contains("option 'velocity' must be an array of 1 number, got 2 values"));
+  CHECK_THAT(body("sim:body{ name = 'b', material = al, shape = seg, dx = 1e-3, velocity = function() end }"),
+             Contains("option 'velocity' function returned nothing"));
+  CHECK_THAT(body("sim:body{ name = 'b', material = al, shape = seg, dx = 1e-3, velocity = function() return 1, 2 end }"),
+             Contains("non-zero component 2 in a 1-D simulation"));
+  CHECK_THAT(body("sim:body{ name = 'b', material = al, shape = seg, dx = 1e-3, fixd = true }"),
+             Contains("unknown option 'fixd' (did you mean 'fixed'?"));
+  const auto dup = body("sim:body{ name = 'b', material = al, shape = seg, dx = 1e-3 }\n"
+                        "sim:body{ name = 'b', material = al, shape = seg, dx = 1e-3 }");
+  CHECK_THAT(dup, Contains("body.lua:5: sim:body: option 'name' 'b' is already used by the body added at "));
+  CHECK_THAT(dup, Contains("body.lua:4"));
+  CHECK_THAT(body("sim.body{ name = 'b' }"), Contains("self must be a simulation (write sim:body{...}, with a colon)"));
+  CHECK_THAT(body("sim:bdy{ name = 'b' }"), Contains("simulation has no field or method 'bdy' (did you mean 'body'?"));
+  CHECK_THAT(body("sim:run()"), Contains("the simulation has no bodies"));
+
+  const auto predicate = failure(run_text("pred.lua", head + R"(
+local bad = sph.predicate{ min = { 0 }, max = { 1 }, inside = function(x)
+  return x < nil
+end }
+sim:body{ name = "b", material = al, shape = bad, dx = 0.1 }
+)"),
+                                 ErrorKind::Script);
+  CHECK_THAT(predicate, Contains("pred.lua:6: attempt to compare"));
+  CHECK_THAT(predicate, Contains("stack traceback"));
+  CHECK_THAT(failure(run_text("pred_nil.lua", head + R"(
+local bad = sph.predicate{ min = { 0 }, max = { 1 }, inside = function(x) end }
+sim:body{ name = "b", material = al, shape = bad, dx = 0.1 }
+)"),
+                     ErrorKind::Script),
+             Contains("'inside' must return true or false, got nil"));
+}
+
+TEST_CASE("unknown sph functions get a suggestion; Lua errors keep Lua's message", "[run]") {
+  CHECK_THAT(failure(run_text("fn.lua", "sph.simulaton{ dim = 1 }\n")),
+             Contains("fn.lua:1: sph: no function or field 'sph.simulaton' (did you mean 'simulation'?"));
+  const auto msg = failure(run_text("rt.lua", "local t = nil\nprint(t.x)\n"), ErrorKind::Script);
+  CHECK_THAT(msg, Contains("rt.lua:2: attempt to index a nil value"));
+  CHECK_THAT(msg, Contains("stack traceback"));
+  CHECK_THAT(failure(run_text("syntax.lua", "local = 1\n"), ErrorKind::Syntax), Contains("syntax.lua:1:"));
+}

@@ -1,0 +1,44 @@
+# Deck-level tests: the executable on the shipped decks, as a user runs them.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+set(SPHLUA_CHECK ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py)
+set(RODS ${PROJECT_SOURCE_DIR}/decks/rods.lua)
+set(ROUT ${CMAKE_BINARY_DIR}/test-out)
+
+# P1 at 200 particles per rod, AV alpha = beta = 1: the issue's thresholds.
+add_test(NAME "deck: rods with AV alone" COMMAND sphlua ${RODS} correction=off --out ${ROUT}/rods_av)
+add_test(NAME "deck: rods with the Shaw-Reid correction" COMMAND sphlua ${RODS} --out ${ROUT}/rods_sr)
+add_test(NAME "deck: rods without AV" COMMAND sphlua ${RODS} av=false --out ${ROUT}/rods_noav)
+set_tests_properties("deck: rods with AV alone" PROPERTIES FIXTURES_SETUP rods_av)
+set_tests_properties("deck: rods with the Shaw-Reid correction" PROPERTIES FIXTURES_SETUP rods_sr)
+set_tests_properties("deck: rods without AV" PROPERTIES FIXTURES_SETUP rods_noav)
+
+add_test(NAME "deck: rods correction recovers the kinetic energy AV loses"
+  COMMAND ${SPHLUA_CHECK} AV=${ROUT}/rods_av/summary.json SR=${ROUT}/rods_sr/summary.json
+    "SR.ke_recovery >= 0.95"
+    "1 - SR.ke_recovery <= 0.5 * (1 - AV.ke_recovery)"
+    "AV.ke_recovery < 0.97"
+    "abs(SR.contact_time_err) < 0.03"
+    "SR.rebound_velocity_err < 0.02"
+    "SR.particles == 400")
+set_tests_properties("deck: rods correction recovers the kinetic energy AV loses"
+  PROPERTIES FIXTURES_REQUIRED "rods_av;rods_sr")
+
+add_test(NAME "deck: rods without AV conserve energy and rebound"
+  COMMAND ${SPHLUA_CHECK} N=${ROUT}/rods_noav/summary.json
+    "N.energy_drift_max < 2e-4" "N.ke_recovery > 0.97" "abs(N.contact_time_err) < 0.03")
+set_tests_properties("deck: rods without AV conserve energy and rebound" PROPERTIES FIXTURES_REQUIRED rods_noav)
+
+# --dry-run lists the pipeline; with AV off there is no AV term and no correction pass.
+add_test(NAME "deck: rods --dry-run lists AV and correction passes" COMMAND sphlua ${RODS} --dry-run --out ${ROUT}/dry)
+set_tests_properties("deck: rods --dry-run lists AV and correction passes" PROPERTIES
+  PASS_REGULAR_EXPRESSION "Monaghan AV.*\n(.*\n)*.*\\] correction: Shaw-Reid")
+add_test(NAME "deck: rods --dry-run with AV off lists no AV or correction pass"
+  COMMAND sphlua ${RODS} av=false --dry-run --out ${ROUT}/dry_noav)
+set_tests_properties("deck: rods --dry-run with AV off lists no AV or correction pass" PROPERTIES
+  FAIL_REGULAR_EXPRESSION "Monaghan AV;\\] correction;a_av" PASS_REGULAR_EXPRESSION "\\] momentum")
+
+# A misspelt option is refused with its name and the deck line.
+add_test(NAME "deck: misspelt option names the option and the line"
+  COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/errors/misspelt_option.lua --out ${ROUT}/err)
+set_tests_properties("deck: misspelt option names the option and the line" PROPERTIES
+  WILL_FAIL FALSE PASS_REGULAR_EXPRESSION "misspelt_option.lua:[0-9]+:.*alpah")

@@ -1,0 +1,94 @@
+// 2-D plane strain keeps S_zz as a real unknown, and fixed particles hold
+// their prescribed motion while acting on the others.
+#include <catch2/catch.hpp>
+
+#include "api/simulation.hpp"
+#include "geometry/shape.hpp"
+
+using namespace sphlua;
+
+namespace {
+MaterialSpec steel(StrengthKind kind) {
+  MaterialSpec m;
+  m.name = "steel";
+  m.rho0 = 7850;
+  m.eos.kind = EosKind::Linear;
+  m.eos.K = 160e9;
+  m.strength.kind = kind;
+  m.strength.mu = 80e9;
+  m.strength.yield = 1e30;
+  return m;
+}
+}  // namespace
+
+TEST_CASE("plane strain: uniaxial straining builds S_zz = -(S_xx + S_yy)", "[strength][plane-strain]") {
+  // v_x = -k x, v_y = 0: L = diag(-k, 0, 0), dev D = diag(-2k/3, k/3, k/3), so
+  // after time t: S_xx = -4 mu k t / 3, S_yy = S_zz = 2 mu k t / 3. A 2-D code
+  // that drops S_zz would give S_yy = -S_xx instead.
+  SceneSpec s;
+  s.dim = 2;
+  s.hdx = 1.3;
+  s.dt = 1e-8;
+  s.max_steps = 20;
+  s.viscosity.enabled = false;
+  s.materials.push_back(steel(StrengthKind::Elastic));
+  BodySpec b;
+  b.name = "block";
+  b.dx = 1e-3;
+  b.x = lattice_fill(*make_rectangle({-0.02, -0.02, 0}, {0.02, 0.02, 0}), 2, b.dx);
+  const double k = 100.0;  // 1/s
+  for (const auto& x : b.x) b.v.push_back({-k * x[0], 0, 0});
+  s.bodies.push_back(b);
+  auto sim = Simulation::create(s);
+  sim->advance(20);
+  auto& st = sim->state();
+  const double t = st.time(), mu = 80e9;
+  // an interior particle: the one nearest the centre. 2 %: the lattice
+  // gradient of the cubic spline at hdx 1.3 is that far from exact.
+  const auto x = st.values("x"), y = st.values("y");
+  long c = 0;
+  for (long i = 0; i < static_cast<long>(x.size()); ++i)
+    if (x[i] * x[i] + y[i] * y[i] < x[c] * x[c] + y[c] * y[c]) c = i;
+  const Selection one{0, c, 1};
+  const double sxx = st.reduce("s_xx", Reduce::Mean, one), syy = st.reduce("s_yy", Reduce::Mean, one),
+               szz = st.reduce("s_zz", Reduce::Mean, one);
+  const double ref = 2 * mu * k * t / 3;
+  INFO("S_xx " << sxx << " S_yy " << syy << " S_zz " << szz << " reference 2 mu k t/3 = " << ref);
+  CHECK(sxx == Approx(-2 * ref).epsilon(0.02));
+  CHECK(syy == Approx(ref).epsilon(0.02));
+  CHECK(szz == Approx(ref).epsilon(0.02));
+  CHECK(std::abs(sxx + syy + szz) < 1e-9 * ref);
+}
+
+TEST_CASE("fixed particles keep their prescribed motion and push back", "[boundary]") {
+  // A 1-D rod flies at 5 m/s onto a fixed block: the block does not move, the
+  // rod rebounds (mean velocity reverses sign).
+  SceneSpec s;
+  s.dim = 1;
+  s.t_end = 4 * 0.05 / std::sqrt(70e9 / 2700);
+  s.viscosity.enabled = true;
+  MaterialSpec al;
+  al.name = "al";
+  al.rho0 = 2700;
+  al.eos.K = 70e9;
+  s.materials.push_back(al);
+  BodySpec rod, wall;
+  rod.name = "rod";
+  rod.dx = wall.dx = 0.05 / 100;
+  rod.x = lattice_fill(*make_segment(-0.05, 0.0), 1, rod.dx);
+  rod.v.assign(rod.x.size(), {5.0, 0, 0});
+  wall.name = "wall";
+  wall.fixed = true;
+  wall.x = lattice_fill(*make_segment(0.0, 0.005), 1, wall.dx);
+  wall.v.assign(wall.x.size(), {0, 0, 0});
+  s.bodies = {rod, wall};
+  auto sim = Simulation::create(s);
+  const auto x0 = sim->state().values("x", {1, 0, -1});
+  sim->run();
+  auto& st = sim->state();
+  CHECK(st.values("x", {1, 0, -1}) == x0);
+  CHECK(st.reduce("vx", Reduce::Max, {1, 0, -1}) == 0.0);
+  const double v_rod = st.momentum(0)[0] / (2700 * 0.05);
+  INFO("rod mean velocity after impact " << v_rod);
+  CHECK(v_rod < -4.0);
+}

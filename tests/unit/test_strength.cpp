@@ -1,0 +1,138 @@
+// Deviatoric strength, formulation.md section 4: von Mises radial return and
+// the Jaumann-rate update (rigid rotation, order of accuracy, elastic rate).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "materials/strength.hpp"
+
+using namespace sphlua;
+
+namespace {
+
+// A symmetric, traceless, fully populated deviatoric stress [Pa].
+Mat3 sample_deviator() {
+  Mat3 S;
+  S << 3.0, 1.2, -0.7,
+       1.2, -1.0, 0.4,
+      -0.7, 0.4, -2.0;
+  return 1e8 * S;
+}
+
+Mat3 rot_z(double a) {
+  Mat3 R;
+  R << std::cos(a), -std::sin(a), 0,
+       std::sin(a), std::cos(a), 0,
+       0, 0, 1;
+  return R;
+}
+
+// Rigid rotation about z at rate omega: v = omega e_z x r, L = dv/dx.
+Mat3 spin_z(double omega) {
+  Mat3 L;
+  L << 0, -omega, 0,
+       omega, 0, 0,
+       0, 0, 0;
+  return L;
+}
+
+Mat3 rotate_by_jaumann(const Mat3& S0, double omega, double angle, int n) {
+  const double dt = angle / omega / n;
+  Mat3 S = S0;
+  for (int k = 0; k < n; ++k) S = jaumann_update(S, spin_z(omega), 80e9, dt);
+  return S;
+}
+
+}  // namespace
+
+TEST_CASE("strength: radial return puts S on the yield surface, direction kept", "[strength]") {
+  const double mu = 80e9, Y = 0.6e9;
+  const Mat3 dir = sample_deviator();
+  // von_mises = sqrt(3/2 S:S)
+  CHECK(von_mises(dir) == Approx(std::sqrt(1.5 * (dir.array() * dir.array()).sum())).epsilon(1e-15));
+  const Mat3 S0 = dir * (2 * Y / von_mises(dir));
+  REQUIRE(von_mises(S0) == Approx(2 * Y).epsilon(1e-14));
+  Mat3 S = S0;
+  const double deps = radial_return(S, mu, Y);
+  CHECK(std::abs(von_mises(S) - Y) / Y < 1e-12);
+  CHECK((S - 0.5 * S0).norm() < 1e-14 * S0.norm());  // same direction, half the size
+  CHECK(std::abs(S.trace()) < 1e-12 * Y);
+  CHECK(deps == Approx((2 * Y - Y) / (3 * mu)).epsilon(1e-12));
+
+  // below the yield surface nothing happens
+  const Mat3 Se = dir * (0.9 * Y / von_mises(dir));
+  Mat3 S1 = Se;
+  CHECK(radial_return(S1, mu, Y) == 0.0);
+  CHECK(S1 == Se);
+}
+
+TEST_CASE("strength: Jaumann rate rotates S with a rigid rotation (R S0 R^T), second order", "[strength]") {
+  const Mat3 S0 = sample_deviator();
+  const double omega = 1.0e4;  // rad/s, counter-clockwise about +z
+  const double angle = std::numbers::pi / 2;
+  const Mat3 R = rot_z(angle);
+  const Mat3 expect = R * S0 * R.transpose();
+  const Mat3 wrong_way = R.transpose() * S0 * R;  // what a sign error in the spin terms gives
+
+  const Mat3 S1 = rotate_by_jaumann(S0, omega, angle, 1000);
+  const Mat3 S2 = rotate_by_jaumann(S0, omega, angle, 2000);
+  const double err1 = (S1 - expect).norm() / S0.norm();
+  const double err2 = (S2 - expect).norm() / S0.norm();
+  INFO("relative error N = 1000: " << err1 << ", N = 2000: " << err2 << ", ratio " << err2 / err1);
+  CHECK(err1 < 1e-5);
+  CHECK(err2 / err1 < 0.3);
+  CHECK(err2 / err1 > 0.2);  // and not better than second order either: the error measure is sound
+  // the test can tell the two directions apart
+  REQUIRE((wrong_way - expect).norm() / S0.norm() > 0.5);
+
+  // invariants
+  const double t2 = (S0 * S0).trace(), det = S0.determinant();
+  CHECK(std::abs((S1 * S1).trace() - t2) / t2 < 1e-6);
+  CHECK(std::abs(S1.determinant() - det) / std::abs(det) < 1e-6);
+  CHECK(std::abs(S1.trace()) < 1e-9 * S0.norm());
+  CHECK((S1 - S1.transpose()).norm() == 0.0);
+}
+
+TEST_CASE("strength: Jaumann elastic rate is 2 mu dev(D) dt from S = 0", "[strength]") {
+  const double mu = 80e9, dt = 1e-8;
+  {
+    // pure shear strain rate (no spin): L = D, traceless
+    const double g = 1e3;  // 1/s
+    Mat3 L = Mat3::Zero();
+    L(0, 1) = L(1, 0) = g;
+    const Mat3 S = jaumann_update(Mat3::Zero(), L, mu, dt);
+    Mat3 expect = Mat3::Zero();
+    expect(0, 1) = expect(1, 0) = 2 * mu * g * dt;
+    CHECK((S - expect).norm() < 1e-12 * expect.norm());
+  }
+  {
+    // uniaxial strain rate diag(r, 0, 0): dev(D) = r diag(2/3, -1/3, -1/3)
+    const double r = 2e3;
+    Mat3 L = Mat3::Zero();
+    L(0, 0) = r;
+    const Mat3 S = jaumann_update(Mat3::Zero(), L, mu, dt);
+    Mat3 expect = Mat3::Zero();
+    expect.diagonal() << 2.0 / 3.0, -1.0 / 3.0, -1.0 / 3.0;
+    expect *= 2 * mu * r * dt;
+    CHECK((S - expect).norm() < 1e-12 * expect.norm());
+  }
+  {
+    // simple shear L = [[0, g], [0, 0]]: D = g/2 (e_xy + e_yx), spin -g/2;
+    // one step from S = 0 with the midpoint rule:
+    //   Smid = 2 mu D dt/2,  S = 2 mu D dt + dt (W Smid - Smid W)
+    const double g = 1e3;
+    Mat3 L = Mat3::Zero();
+    L(0, 1) = g;
+    const Mat3 D = 0.5 * (L + L.transpose()), W = 0.5 * (L - L.transpose());
+    const Mat3 Smid = mu * D * dt;
+    const Mat3 expect = 2 * mu * D * dt + dt * (W * Smid - Smid * W);
+    const Mat3 S = jaumann_update(Mat3::Zero(), L, mu, dt);
+    CHECK((S - expect).norm() < 1e-12 * expect.norm());
+    // The spin term gives the normal stresses of the classical Jaumann
+    // simple-shear solution S_xx = -S_yy = mu (1 - cos gamma) ~ mu gamma^2 / 2,
+    // gamma = g dt: positive S_xx (a sign error in the spin terms flips it).
+    CHECK(S(0, 0) == Approx(0.5 * mu * g * g * dt * dt).epsilon(1e-9));
+    CHECK(S(1, 1) == Approx(-0.5 * mu * g * g * dt * dt).epsilon(1e-9));
+  }
+}
