@@ -98,9 +98,9 @@ void Engine<D>::build_pipeline() {
   const bool correction = P_.fields.correction;
   using PassPtr = std::unique_ptr<Pass<D>>;
 
-  pipe_.add(dispatch_bools([&]<bool A, bool C>() -> PassPtr {
-    return std::make_unique<WorkPass<D, A, C>>();
-  }, av, contact));
+  pipe_.add(dispatch_bools([&]<bool A, bool S, bool C>() -> PassPtr {
+    return std::make_unique<WorkPass<D, A, S, C>>();
+  }, av, strength, contact));
   pipe_.add(std::make_unique<NeighbourPass<D, K>>());
   pipe_.add(dispatch_bools([&]<bool S, bool C>() -> PassPtr {
     return std::make_unique<ContinuityPass<D, S, C>>(scene_.hdx);

@@ -8,11 +8,11 @@
 //   work pass (old pairs, old P, Pi):  de_old, mirrors a^n . v^{n+1/2}
 //   x^{n+1}   = x^n + dt v^{n+1/2};  neighbour search
 //   pair pass 1 with v^{n+1/2}:  drho, L;   rho^{n+1} = rho^n + dt drho
-//   constitutive: S^{n+1} (Jaumann, return), deviatoric work into e
+//   constitutive: S^{n+1} (Jaumann, return)
 //   EOS at n+1 (with e predicted by de_old)
 //   pair pass 2 with v^{n+1/2}: a^{n+1}, de_new (mirrors a^{n+1} . v^{n+1/2})
 //   correction pass: a^{n+1}, de
-//   e^{n+1}   = e^n + dt [ (de_old + de_new)/2 + de ] + deviatoric work
+//   e^{n+1}   = e^n + dt [ (de_old + de_new)/2 + de ]
 //   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}
 // Fixed particles have prescribed motion (v constant, x follows it) but
 // their density, energy and stress evolve like everyone else's: a clamped
@@ -51,13 +51,13 @@ class Leapfrog {
       P.e[i] += dt * P.de_old[i];  // predictor for an EOS that depends on e
     }
     ctx.dt = dt;
-    pipe.run(Stage::Constitutive, ctx);  // adds the deviatoric work to e
+    pipe.run(Stage::Constitutive, ctx);
     pipe.run(Stage::Eos, ctx);
     pipe.run(Stage::Pair2, ctx);
     pipe.run(Stage::Correction, ctx);
     for (std::size_t i = 0; i < n; ++i) {
-      // e holds e^n + dt de_old + deviatoric work: make the pressure and AV
-      // work time-centred and add the rest.
+      // e holds the predictor e^n + dt de_old: make the work time-centred
+      // and add the rest.
       P.e[i] += dt * (0.5 * (P.de_new[i] - P.de_old[i]) + P.de[i]);
       if (!P.fixed[i]) P.v[i] += half * P.a[i];
     }

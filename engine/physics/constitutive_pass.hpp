@@ -1,8 +1,9 @@
 // Point passes resolved once per material: the EOS (P, c) and, for materials
-// with strength, the Jaumann stress update, the von Mises return and the
-// deviatoric work (1/rho) S : epsdot. The material model is a template
-// parameter here, so the particle loop has no switch on the model.
-// Reads: rho, e, (L, S). Writes: p, c, (S, eps_p, e).
+// with strength, the Jaumann stress update and the von Mises return (the
+// deviatoric work enters e through the work and momentum passes). The
+// material model is a template parameter here, so the particle loop has no
+// switch on the model.
+// Reads: rho, e, (L, S). Writes: p, c, (S, eps_p).
 #pragma once
 #include <cmath>
 #include <string>
@@ -51,18 +52,15 @@ class StrengthPass final : public Pass<D> {
   Stage stage() const override { return Stage::Constitutive; }
   std::string terms() const override {
     return std::string("Jaumann-rate elastic deviatoric stress") +
-           (Plastic ? ", von Mises radial return (perfectly plastic)" : "") + ", deviatoric work S:epsdot/rho";
+           (Plastic ? ", von Mises radial return (perfectly plastic)" : "");
   }
   void run(StepContext<D>& ctx) override {
     auto& P = ctx.P;
     const Real dt = ctx.dt;
     for (int i : idx_) {
       const Mat3 L3 = embed<D>(P.L[i]);
-      const Mat3 S0 = P.S[i];
-      Mat3 S1 = jaumann_update(S0, L3, mu_, dt);
+      Mat3 S1 = jaumann_update(P.S[i], L3, mu_, dt);
       if constexpr (Plastic) P.eps_p[i] += radial_return(S1, mu_, yield_);
-      const Mat3 Dr = 0.5 * (L3 + L3.transpose());
-      P.e[i] += dt * (0.5 * (S0 + S1)).cwiseProduct(Dr).sum() / P.rho[i];
       P.S[i] = S1;
     }
   }

@@ -1,7 +1,13 @@
 // Pair pass 2 (formulation.md 3, 5 and 11.5), at the new positions and
 // pressures, with the half-step velocity:
 //   dv_i/dt  = sum_j m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) . grad_i W_ij
-//   de_new_i = 1/2 sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) v_ij . grad_i W_ij
+//   de_new_i = -1/2 sum_j m_j v_ij . (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) . grad_i W_ij
+// The energy rate is the pair form of the work of exactly these forces
+// (Gray, Monaghan & Swift 2001, eq. 3): for sigma = -P I it is the
+// formulation's pressure term, and its deviatoric part replaces
+// (1/rho) S : epsdot, a different discretisation of the same work that does
+// not mirror the momentum equation and so drifts (measured 1.7e-3 in 200
+// steps of an elastic 2-D impact with AV off).
 // and, when viscosity is on (Monaghan & Gingold 1983), the AV parts kept apart:
 //   Pi_ij    = (-alpha cbar mu_ij + beta mu_ij^2) / rhobar  for v_ij . x_ij < 0
 //   mu_ij    = h_ij v_ij . x_ij / (r_ij^2 + eta^2 h_ij^2)
@@ -32,7 +38,7 @@ class MomentumPass final : public Pass<D> {
   Stage stage() const override { return Stage::Pair2; }
   std::string terms() const override {
     std::string t = Strength ? "momentum (pressure + deviatoric stress)" : "momentum (pressure)";
-    t += ", pressure work";
+    t += Strength ? ", work of pressure and deviatoric stress" : ", pressure work";
     if (AV) t += ", Monaghan AV (a_av, de_av kept separately)";
     if (MultiBody) t += ", inter-body force";
     return t;
@@ -68,7 +74,6 @@ class MomentumPass final : public Pass<D> {
       const Real vdw = vij.dot(g);
       const Mat s = sr2_[i] + sr2_[j];
       Vec f = s * g;  // per unit neighbour mass
-      Real pw = 0.5 * (P.p[i] / (P.rho[i] * P.rho[i]) + P.p[j] / (P.rho[j] * P.rho[j])) * vdw;
       if constexpr (AV) {
         const Real vx = vij.dot(pr.xij);
         if (vx < 0) {
@@ -83,7 +88,6 @@ class MomentumPass final : public Pass<D> {
           const Real ea = 0.5 * Pi * vdw;
           P.de_av[i] += P.m[j] * ea;
           P.de_av[j] += P.m[i] * ea;
-          pw += ea;
           ctx.pair_pi[k] = Pi;
           P.mu_max[i] = std::max(P.mu_max[i], -mu);
           P.mu_max[j] = std::max(P.mu_max[j], -mu);
@@ -92,6 +96,7 @@ class MomentumPass final : public Pass<D> {
       }
       P.a[i] += P.m[j] * f;
       P.a[j] -= P.m[i] * f;
+      const Real pw = -0.5 * vij.dot(f);
       P.de_new[i] += P.m[j] * pw;
       P.de_new[j] += P.m[i] * pw;
       if constexpr (MultiBody) {
