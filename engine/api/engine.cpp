@@ -12,12 +12,14 @@
 #include "io/snapshot_writer.hpp"
 #include "kernels/cubic_spline.hpp"
 #include "neighbors/neighbour_pass.hpp"
+#include "physics/artificial_stress.hpp"
 #include "physics/body_force_pass.hpp"
 #include "physics/constitutive_pass.hpp"
 #include "physics/continuity_pass.hpp"
 #include "physics/correction_pass.hpp"
 #include "physics/momentum_pass.hpp"
 #include "physics/work_pass.hpp"
+#include "physics/xsph_pass.hpp"
 #include "pipeline/dispatch.hpp"
 
 namespace sphlua {
@@ -65,6 +67,10 @@ void Engine<D>::build_particles() {
     if (scene_.materials[b.material].strength.kind != StrengthKind::None) fs.strength = true;
   fs.viscosity = scene_.viscosity.enabled;
   fs.correction = fs.viscosity && scene_.correction.kind != CorrectionKind::Off;
+  fs.artificial_stress = scene_.artificial_stress.enabled;
+  fs.xsph = scene_.xsph.enabled;
+  if (fs.artificial_stress && !fs.strength)
+    throw SceneError("artificial_stress", "artificial stress acts on the stress tensor: it needs a material with strength");
   P_.allocate(n, fs);
   body_force_.assign(scene_.bodies.size(), Vec::Zero());
 
@@ -96,11 +102,17 @@ void Engine<D>::build_pipeline() {
   const bool multibody = scene_.bodies.size() > 1;
   const bool contact = multibody && scene_.contact == ContactMode::CompressionOnly;
   const bool correction = P_.fields.correction;
+  const bool art = P_.fields.artificial_stress;
   using PassPtr = std::unique_ptr<Pass<D>>;
+  const ArtificialStressWeight<D> asw{K::W(1.0 / scene_.hdx, 1.0), scene_.artificial_stress.n};
 
-  pipe_.add(dispatch_bools([&]<bool A, bool S, bool C>() -> PassPtr {
-    return std::make_unique<WorkPass<D, A, S, C>>();
-  }, av, strength, contact));
+  // Combinations that cannot occur (artificial stress without strength,
+  // contact with one body) return nullptr and are never instantiated.
+  pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C>() -> PassPtr {
+    if constexpr (R && !S) return nullptr;
+    else return std::make_unique<WorkPass<D, A, S, R, C>>(asw);
+  }, av, strength, art, contact));
+  if (P_.fields.xsph) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps));
   pipe_.add(std::make_unique<NeighbourPass<D, K>>());
   pipe_.add(dispatch_bools([&]<bool S, bool C>() -> PassPtr {
     return std::make_unique<ContinuityPass<D, S, C>>(scene_.hdx);
@@ -125,9 +137,11 @@ void Engine<D>::build_pipeline() {
   }
 
   const ViscosityParams vp{scene_.viscosity.alpha, scene_.viscosity.beta, scene_.viscosity.eta};
-  pipe_.add(dispatch_bools([&]<bool A, bool S, bool C, bool M>() -> PassPtr {
-    return std::make_unique<MomentumPass<D, A, S, C, M>>(vp);
-  }, av, strength, contact, multibody));
+  if (art) pipe_.add(std::make_unique<ArtificialStressPass<D>>(scene_.artificial_stress.eps));
+  pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool M>() -> PassPtr {
+    if constexpr ((R && !S) || (C && !M)) return nullptr;
+    else return std::make_unique<MomentumPass<D, A, S, R, C, M>>(vp, asw);
+  }, av, strength, art, contact, multibody));
 
   Vec g;
   for (int d = 0; d < D; ++d) g[d] = scene_.gravity[d];

@@ -63,6 +63,20 @@ enum class ContactMode {
   CompressionOnly,  // an inter-body pair acts only while approaching or compressed
 };
 
+// Tensile-instability fix (Monaghan 2000; Gray, Monaghan & Swift 2001),
+// formulation.md 7. Needs a material with strength.
+struct ArtificialStressSpec {
+  bool enabled = false;
+  double eps = 0.3;
+  double n = 4.0;
+};
+
+// XSPH position update (Monaghan 1989), formulation.md 8.
+struct XsphSpec {
+  bool enabled = false;
+  double eps = 0.5;
+};
+
 struct BodySpec {
   std::string name;
   int material = 0;              // index into SceneSpec::materials
@@ -92,6 +106,8 @@ struct SceneSpec {
   ViscositySpec viscosity;
   CorrectionSpec correction;
   ContactMode contact = ContactMode::CompressionOnly;
+  ArtificialStressSpec artificial_stress;
+  XsphSpec xsph;
   std::vector<MaterialSpec> materials;
   std::vector<BodySpec> bodies;
   OutputSpec output;

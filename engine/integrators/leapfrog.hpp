@@ -6,7 +6,7 @@
 //
 //   v^{n+1/2} = v^n + dt/2 a^n
 //   work pass (old pairs, old P, Pi):  de_old, mirrors a^n . v^{n+1/2}
-//   x^{n+1}   = x^n + dt v^{n+1/2};  neighbour search
+//   x^{n+1}   = x^n + dt v^{n+1/2} (+ the XSPH correction);  neighbour search
 //   pair pass 1 with v^{n+1/2}:  drho, L;   rho^{n+1} = rho^n + dt drho
 //   constitutive: S^{n+1} (Jaumann, return)
 //   EOS at n+1 (with e predicted by de_old)
@@ -43,7 +43,10 @@ class Leapfrog {
     for (std::size_t i = 0; i < n; ++i)
       if (!P.fixed[i]) P.v[i] += half * P.a[i];
     pipe.run(Stage::Work, ctx);
-    for (std::size_t i = 0; i < n; ++i) P.x[i] += dt * P.v[i];
+    if (P.fields.xsph)
+      for (std::size_t i = 0; i < n; ++i) P.x[i] += dt * (P.v[i] + P.v_xsph[i]);
+    else
+      for (std::size_t i = 0; i < n; ++i) P.x[i] += dt * P.v[i];
     pipe.run(Stage::Neighbours, ctx);
     pipe.run(Stage::Pair1, ctx);
     for (std::size_t i = 0; i < n; ++i) {

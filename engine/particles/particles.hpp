@@ -14,6 +14,8 @@ struct FieldSet {
   bool strength = false;    // S, L, eps_p
   bool viscosity = false;   // a_av, de_av
   bool correction = false;  // smoothed AV fields
+  bool artificial_stress = false;  // R
+  bool xsph = false;        // v_xsph
 };
 
 template <int D>
@@ -43,6 +45,11 @@ struct Particles {
   std::vector<Vec> a_av_smooth;
   std::vector<Real> de_av_smooth;
 
+  // artificial stress
+  std::vector<Mat> R;
+  // XSPH
+  std::vector<Vec> v_xsph;         // XSPH velocity correction: dx/dt = v + v_xsph
+
   FieldSet fields;
 
   std::size_t size() const { return x.size(); }
@@ -55,6 +62,8 @@ struct Particles {
     if (f.strength) { S.assign(n, Mat3::Zero()); L.assign(n, Mat::Zero()); eps_p.assign(n, 0.0); }
     if (f.viscosity) { a_av.assign(n, Vec::Zero()); de_av.assign(n, 0.0); mu_max.assign(n, 0.0); }
     if (f.correction) { a_av_smooth.assign(n, Vec::Zero()); de_av_smooth.assign(n, 0.0); }
+    if (f.artificial_stress) R.assign(n, Mat::Zero());
+    if (f.xsph) v_xsph.assign(n, Vec::Zero());
   }
 
   std::vector<std::string> allocated() const {
@@ -63,6 +72,8 @@ struct Particles {
     if (fields.strength) out.insert(out.end(), {"S", "L", "eps_p"});
     if (fields.viscosity) out.insert(out.end(), {"a_av", "de_av", "mu_max"});
     if (fields.correction) out.insert(out.end(), {"a_av_smooth", "de_av_smooth"});
+    if (fields.artificial_stress) out.push_back("R");
+    if (fields.xsph) out.push_back("v_xsph");
     return out;
   }
 };

@@ -30,15 +30,31 @@ struct ViscosityParams {
   Real alpha = 1.0, beta = 1.0, eta = 0.1;
 };
 
-template <int D, bool AV, bool Strength, bool Contact, bool MultiBody>
+// Artificial stress weight f_ij^n = (W_ij / W(dx_ij, h_ij))^n with
+// dx_ij = h_ij / hdx, so W(dx_ij, h_ij) = w_dx / h_ij^D for the constant
+// w_dx = W(1/hdx, 1). Kernel-independent given w_dx.
+template <int D>
+struct ArtificialStressWeight {
+  Real w_dx = 1.0, n = 4.0;
+  Real operator()(Real W, Real hij) const {
+    Real hd = hij;
+    for (int k = 1; k < D; ++k) hd *= hij;
+    const Real q = W * hd / w_dx;
+    if (n == 4.0) { const Real q2 = q * q; return q2 * q2; }
+    return std::pow(q, n);
+  }
+};
+
+template <int D, bool AV, bool Strength, bool ArtStress, bool Contact, bool MultiBody>
 class MomentumPass final : public Pass<D> {
  public:
-  explicit MomentumPass(ViscosityParams av) : av_(av) {}
+  MomentumPass(ViscosityParams av, ArtificialStressWeight<D> asw) : av_(av), asw_(asw) {}
   std::string name() const override { return "momentum"; }
   Stage stage() const override { return Stage::Pair2; }
   std::string terms() const override {
     std::string t = Strength ? "momentum (pressure + deviatoric stress)" : "momentum (pressure)";
     t += Strength ? ", work of pressure and deviatoric stress" : ", pressure work";
+    if (ArtStress) t += ", artificial stress (R_i + R_j) f_ij^n";
     if (AV) t += ", Monaghan AV (a_av, de_av kept separately)";
     if (MultiBody) t += ", inter-body force";
     return t;
@@ -74,6 +90,7 @@ class MomentumPass final : public Pass<D> {
       const Real vdw = vij.dot(g);
       const Mat s = sr2_[i] + sr2_[j];
       Vec f = s * g;  // per unit neighbour mass
+      if constexpr (ArtStress) f += (asw_(pr.W, 0.5 * (P.h[i] + P.h[j])) * (P.R[i] + P.R[j])) * g;
       if constexpr (AV) {
         const Real vx = vij.dot(pr.xij);
         if (vx < 0) {
@@ -114,6 +131,7 @@ class MomentumPass final : public Pass<D> {
 
  private:
   ViscosityParams av_;
+  ArtificialStressWeight<D> asw_;
   std::vector<typename Dim<D>::Mat> sr2_;
 };
 

@@ -6,16 +6,19 @@
 // exactly the two halves of that as internal energy, so with AV off total
 // energy is conserved up to the bounded leapfrog term, not merely to first
 // order in dt, as it is when the old work is taken on the new pairs.
-// Reads: v, m, rho, p, (S), (pair_pi), (active). Writes: de_old.
+// Includes the artificial-stress force when enabled, so its work is booked too.
+// Reads: v, m, rho, p, (S), (R), (pair_pi), (active). Writes: de_old.
 #pragma once
+#include "physics/momentum_pass.hpp"
 #include "physics/stress.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
 
-template <int D, bool AV, bool Strength, bool Contact>
+template <int D, bool AV, bool Strength, bool ArtStress, bool Contact>
 class WorkPass final : public Pass<D> {
  public:
+  explicit WorkPass(ArtificialStressWeight<D> asw = {}) : asw_(asw) {}
   std::string name() const override { return "work_old"; }
   Stage stage() const override { return Stage::Work; }
   std::string terms() const override {
@@ -37,7 +40,9 @@ class WorkPass final : public Pass<D> {
       const int i = pr.i, j = pr.j;
       const Vec vij = P.v[i] - P.v[j];
       const Vec g = pr.F * pr.xij;
-      Real w = -0.5 * vij.dot((sr2_[i] + sr2_[j]) * g);
+      typename Dim<D>::Mat s = sr2_[i] + sr2_[j];
+      if constexpr (ArtStress) s += asw_(pr.W, 0.5 * (P.h[i] + P.h[j])) * (P.R[i] + P.R[j]);
+      Real w = -0.5 * vij.dot(s * g);
       if constexpr (AV) w += 0.5 * ctx.pair_pi[k] * vij.dot(g);
       P.de_old[i] += P.m[j] * w;
       P.de_old[j] += P.m[i] * w;
@@ -45,6 +50,7 @@ class WorkPass final : public Pass<D> {
   }
 
  private:
+  ArtificialStressWeight<D> asw_;
   std::vector<typename Dim<D>::Mat> sr2_;
 };
 

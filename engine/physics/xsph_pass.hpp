@@ -1,0 +1,38 @@
+// XSPH (Monaghan 1989), formulation.md 8: particles move with a velocity
+// smoothed over their neighbours,
+//   dx_i/dt = v_i + eps sum_j (m_j / rhobar_ij) (v_j - v_i) W_ij,
+// which keeps the particle arrangement orderly in high-speed flow. Evaluated
+// on the old pairs with the half-step velocity, just before the drift.
+// Reads: v, m, rho. Writes: v_xsph.
+#pragma once
+#include "pipeline/pass.hpp"
+
+namespace sphlua {
+
+template <int D>
+class XsphPass final : public Pass<D> {
+ public:
+  explicit XsphPass(Real eps) : eps_(eps) {}
+  std::string name() const override { return "xsph"; }
+  Stage stage() const override { return Stage::Work; }
+  std::string terms() const override { return "XSPH velocity smoothing, eps = " + std::to_string(eps_); }
+  void run(StepContext<D>& ctx) override {
+    using Vec = typename Dim<D>::Vec;
+    auto& P = ctx.P;
+    for (auto& v : P.v_xsph) v.setZero();
+    const auto& pairs = ctx.pairs.pairs;
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      if (!ctx.active.empty() && !ctx.active[k]) continue;
+      const auto& pr = pairs[k];
+      const int i = pr.i, j = pr.j;
+      const Vec w = (eps_ * pr.W / (0.5 * (P.rho[i] + P.rho[j]))) * (P.v[j] - P.v[i]);
+      P.v_xsph[i] += P.m[j] * w;
+      P.v_xsph[j] -= P.m[i] * w;
+    }
+  }
+
+ private:
+  Real eps_;
+};
+
+}  // namespace sphlua
