@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "boundaries/mirror_planes.hpp"
 #include "io/progress.hpp"
 #include "io/series_csv.hpp"
 #include "io/snapshot_writer.hpp"
@@ -106,6 +107,11 @@ void Engine<D>::build_pipeline() {
   using PassPtr = std::unique_ptr<Pass<D>>;
   const ArtificialStressWeight<D> asw{K::W(1.0 / scene_.hdx, 1.0), scene_.artificial_stress.n};
 
+  std::shared_ptr<MirrorGhosts<D>> mirror;
+  if (!scene_.planes.empty()) {
+    mirror = std::make_shared<MirrorGhosts<D>>(scene_.planes, K::support);
+    pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::Velocity));
+  }
   // Combinations that cannot occur (artificial stress without strength,
   // contact with one body) return nullptr and are never instantiated.
   pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C>() -> PassPtr {
@@ -113,6 +119,7 @@ void Engine<D>::build_pipeline() {
     else return std::make_unique<WorkPass<D, A, S, R, C>>(asw);
   }, av, strength, art, contact));
   if (P_.fields.xsph) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps));
+  if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::Rebuild));
   pipe_.add(std::make_unique<NeighbourPass<D, K>>());
   pipe_.add(dispatch_bools([&]<bool S, bool C>() -> PassPtr {
     return std::make_unique<ContinuityPass<D, S, C>>(scene_.hdx);
@@ -138,6 +145,7 @@ void Engine<D>::build_pipeline() {
 
   const ViscosityParams vp{scene_.viscosity.alpha, scene_.viscosity.beta, scene_.viscosity.eta};
   if (art) pipe_.add(std::make_unique<ArtificialStressPass<D>>(scene_.artificial_stress.eps));
+  if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::State));
   pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool M>() -> PassPtr {
     if constexpr ((R && !S) || (C && !M)) return nullptr;
     else return std::make_unique<MomentumPass<D, A, S, R, C, M>>(vp, asw);
@@ -147,6 +155,7 @@ void Engine<D>::build_pipeline() {
   for (int d = 0; d < D; ++d) g[d] = scene_.gravity[d];
   if (g.squaredNorm() > 0) pipe_.add(std::make_unique<BodyForcePass<D>>(g));
 
+  if (correction && mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::Viscosity));
   if (correction)
     pipe_.add(dispatch_bools([&]<bool C>() -> PassPtr {
       return std::make_unique<ShawReidCorrectionPass<D, K, C>>(scene_.correction.lambda);
@@ -169,7 +178,7 @@ std::vector<std::string> Engine<D>::passes() const {
 template <int D>
 std::string Engine<D>::describe() const {
   std::ostringstream o;
-  o << "scene: dim " << D << ", " << P_.size() << " particles, kernel cubic spline, hdx " << scene_.hdx << ", ";
+  o << "scene: dim " << D << ", " << P_.owned << " particles, kernel cubic spline, hdx " << scene_.hdx << ", ";
   if (scene_.dt > 0) o << "fixed dt " << scene_.dt;
   else o << "CFL " << scene_.cfl;
   o << ", t_end " << scene_.t_end << "\n";
@@ -223,7 +232,7 @@ double Engine<D>::next_dt() const {
   const bool av = P_.fields.viscosity;
   const Real alpha = scene_.viscosity.alpha, beta = scene_.viscosity.beta;
   Real dt = std::numeric_limits<Real>::infinity();
-  for (std::size_t i = 0; i < P_.size(); ++i) {
+  for (std::size_t i = 0; i < P_.owned; ++i) {
     Real denom = P_.c[i] + P_.v[i].norm();
     if (av) denom += 1.2 * (alpha * P_.c[i] + beta * P_.mu_max[i]);
     dt = std::min(dt, scene_.cfl * P_.h[i] / denom);
@@ -235,7 +244,7 @@ double Engine<D>::next_dt() const {
 
 template <int D>
 void Engine<D>::check_state() const {
-  for (std::size_t i = 0; i < P_.size(); ++i) {
+  for (std::size_t i = 0; i < P_.owned; ++i) {
     const char* bad = nullptr;
     if (!P_.x[i].allFinite()) bad = "x";
     else if (!P_.v[i].allFinite()) bad = "v";
@@ -313,15 +322,15 @@ void Engine<D>::write_snapshot() {
   std::vector<FieldData> out;
   auto vec = [&](const std::string& name, const std::vector<Vec>& v) {
     FieldData f{name, D, {}};
-    f.data.reserve(v.size() * D);
-    for (const auto& x : v) for (int d = 0; d < D; ++d) f.data.push_back(x[d]);
+    f.data.reserve(P_.owned * D);
+    for (std::size_t i = 0; i < P_.owned; ++i) for (int d = 0; d < D; ++d) f.data.push_back(v[i][d]);
     out.push_back(std::move(f));
   };
   auto scal = [&](const std::string& name) {
     FieldData f{name, 1, {}};
     const auto& g = getter(name);
-    f.data.reserve(P_.size());
-    for (std::size_t i = 0; i < P_.size(); ++i) f.data.push_back(g(i));
+    f.data.reserve(P_.owned);
+    for (std::size_t i = 0; i < P_.owned; ++i) f.data.push_back(g(i));
     out.push_back(std::move(f));
   };
   std::vector<std::string> want = scene_.output.fields;
@@ -338,8 +347,9 @@ void Engine<D>::write_snapshot() {
     else if (w == "a_av" && P_.fields.viscosity) vec("a_av", P_.a_av);
     else if (w == "S" && P_.fields.strength) {
       FieldData f{"S", 9, {}};
-      f.data.reserve(P_.size() * 9);
-      for (const auto& s : P_.S) for (int a = 0; a < 3; ++a) for (int b = 0; b < 3; ++b) f.data.push_back(s(a, b));
+      f.data.reserve(P_.owned * 9);
+      for (std::size_t i = 0; i < P_.owned; ++i)
+        for (int a = 0; a < 3; ++a) for (int b = 0; b < 3; ++b) f.data.push_back(P_.S[i](a, b));
       out.push_back(std::move(f));
     } else if (getters_.count(w)) scal(w);
   }
@@ -380,8 +390,8 @@ RunStats Engine<D>::run() {
   RunStats s;
   s.wall_time_s = seconds_since(t0);
   s.steps = step_;
-  s.particles = static_cast<long>(P_.size());
-  s.particle_steps_per_second = s.wall_time_s > 0 ? double(step_) * double(P_.size()) / s.wall_time_s : 0;
+  s.particles = static_cast<long>(P_.owned);
+  s.particle_steps_per_second = s.wall_time_s > 0 ? double(step_) * double(P_.owned) / s.wall_time_s : 0;
   s.pair_interactions_per_second = s.wall_time_s > 0 ? double(pair_evaluations_) / s.wall_time_s : 0;
   s.t_final = t_;
   s.stop_reason = reason;
@@ -403,7 +413,7 @@ void Engine<D>::advance(long n) {
 
 template <int D>
 std::pair<std::size_t, std::size_t> Engine<D>::range(const Selection& sel) const {
-  std::size_t b0 = 0, b1 = P_.size();
+  std::size_t b0 = 0, b1 = P_.owned;
   if (sel.body >= 0) {
     if (static_cast<std::size_t>(sel.body) >= scene_.bodies.size())
       throw SceneError("body", "no body with index " + std::to_string(sel.body));

@@ -77,6 +77,19 @@ struct XsphSpec {
   double eps = 0.5;
 };
 
+// A rigid plane bounding the domain, modelled by mirror ghost particles
+// (formulation.md 9): `normal` points into the material. A frictionless
+// stationary wall and a symmetry plane are the same mirror; no-slip
+// reverses the tangential velocity of the images too.
+enum class PlaneKind { FreeSlip, NoSlip };
+
+struct PlaneSpec {
+  std::string name;
+  Vec3 point{0, 0, 0};
+  Vec3 normal{0, 0, 0};
+  PlaneKind kind = PlaneKind::FreeSlip;
+};
+
 struct BodySpec {
   std::string name;
   int material = 0;              // index into SceneSpec::materials
@@ -108,6 +121,7 @@ struct SceneSpec {
   ContactMode contact = ContactMode::CompressionOnly;
   ArtificialStressSpec artificial_stress;
   XsphSpec xsph;
+  std::vector<PlaneSpec> planes;
   std::vector<MaterialSpec> materials;
   std::vector<BodySpec> bodies;
   OutputSpec output;

@@ -45,6 +45,13 @@ void validate(const SceneSpec& s) {
   }
   require(std::isfinite(s.correction.lambda) && s.correction.lambda >= 0, "correction.lambda",
           "lambda must be >= 0");
+  for (const auto& pl : s.planes) {
+    double n2 = 0;
+    for (int d = 0; d < 3; ++d) n2 += pl.normal[d] * pl.normal[d];
+    require(std::isfinite(n2) && n2 > 0, "normal", "plane '" + pl.name + "': the normal must be a non-zero vector");
+    for (int d = s.dim; d < 3; ++d)
+      require(pl.normal[d] == 0, "normal", "plane '" + pl.name + "': the normal has a component beyond dim");
+  }
   require(!s.materials.empty(), "material", "the scene has no material");
   for (const auto& m : s.materials) validate_material(m);
   require(!s.bodies.empty(), "body", "the scene has no body");

@@ -38,7 +38,7 @@ class Leapfrog {
 
   void step(Pipeline<D>& pipe, StepContext<D>& ctx, Real dt) {
     auto& P = ctx.P;
-    const std::size_t n = P.size();
+    const std::size_t n = P.owned;
     const Real half = 0.5 * dt;
     for (std::size_t i = 0; i < n; ++i)
       if (!P.fixed[i]) P.v[i] += half * P.a[i];

@@ -10,7 +10,7 @@ class NeighbourPass final : public Pass<D> {
   std::string name() const override { return "neighbour_search"; }
   Stage stage() const override { return Stage::Neighbours; }
   std::string terms() const override { return "cell-linked list, symmetric pair list with W and grad W"; }
-  void run(StepContext<D>& ctx) override { ctx.pairs.template build<Kernel>(ctx.P.x, ctx.P.h); }
+  void run(StepContext<D>& ctx) override { ctx.pairs.template build<Kernel>(ctx.P.x, ctx.P.h, ctx.P.owned); }
 };
 
 }  // namespace sphlua

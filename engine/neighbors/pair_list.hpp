@@ -28,9 +28,11 @@ class PairList {
   std::vector<Pair<D>> pairs;
 
   // Rebuilds the list for positions x and smoothing lengths h, for a kernel
-  // with compact support `support * h`.
+  // with compact support `support * h`. Only pairs with i < owned are kept:
+  // entries past `owned` are ghosts, which act on owned particles but not on
+  // each other.
   template <class Kernel>
-  void build(const std::vector<Vec>& x, const std::vector<Real>& h) {
+  void build(const std::vector<Vec>& x, const std::vector<Real>& h, std::size_t owned) {
     const std::size_t n = x.size();
     pairs.clear();
     if (n == 0) return;
@@ -71,7 +73,7 @@ class PairList {
     }
 
     const int ry = D >= 2 ? 1 : 0, rz = D >= 3 ? 1 : 0;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < owned; ++i) {
       long c3[3] = {0, 0, 0};
       for (int d = 0; d < D; ++d) c3[d] = coord(x[i], d);
       for (int dz = -rz; dz <= rz; ++dz)

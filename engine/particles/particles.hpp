@@ -52,10 +52,32 @@ struct Particles {
 
   FieldSet fields;
 
+  // Particles [0, owned) are the simulated ones; [owned, size()) are ghost
+  // copies (mirror images at walls and symmetry planes, later halo copies
+  // from other ranks): pair passes read them as neighbours, nothing
+  // integrates them, and reductions and output never see them.
+  std::size_t owned = 0;
+
   std::size_t size() const { return x.size(); }
+  std::size_t ghosts() const { return size() - owned; }
+
+  // Resizes every allocated field to owned + g entries (capacity is kept,
+  // so a steady ghost count allocates nothing per step).
+  void resize_ghosts(std::size_t g) {
+    const std::size_t n = owned + g;
+    for (auto* f : {&x, &v, &a}) f->resize(n, Vec::Zero());
+    for (auto* f : {&m, &rho, &e, &h, &c, &p, &drho, &de_old, &de_new, &de, &rho0}) f->resize(n, 0.0);
+    body.resize(n); material.resize(n); fixed.resize(n);
+    if (fields.strength) { S.resize(n, Mat3::Zero()); L.resize(n, Mat::Zero()); eps_p.resize(n, 0.0); }
+    if (fields.viscosity) { a_av.resize(n, Vec::Zero()); de_av.resize(n, 0.0); mu_max.resize(n, 0.0); }
+    if (fields.correction) { a_av_smooth.resize(n, Vec::Zero()); de_av_smooth.resize(n, 0.0); }
+    if (fields.artificial_stress) R.resize(n, Mat::Zero());
+    if (fields.xsph) v_xsph.resize(n, Vec::Zero());
+  }
 
   void allocate(std::size_t n, FieldSet f) {
     fields = f;
+    owned = n;
     x.assign(n, Vec::Zero()); v.assign(n, Vec::Zero()); a.assign(n, Vec::Zero());
     for (auto* s : {&m, &rho, &e, &h, &c, &p, &drho, &de_old, &de_new, &de, &rho0}) s->assign(n, 0.0);
     body.assign(n, 0); material.assign(n, 0); fixed.assign(n, 0);

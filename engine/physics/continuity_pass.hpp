@@ -67,7 +67,7 @@ class ContinuityPass final : public Pass<D> {
     // open the contacts whose net force has turned tensile
     centroid_.assign(nb, Vec::Zero());
     mass_.assign(nb, 0.0);
-    for (std::size_t i = 0; i < P.size(); ++i) {
+    for (std::size_t i = 0; i < P.owned; ++i) {
       centroid_[P.body[i]] += P.m[i] * P.x[i];
       mass_[P.body[i]] += P.m[i];
     }

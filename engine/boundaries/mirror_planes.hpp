@@ -1,0 +1,168 @@
+// Rigid planes as mirror ghosts (formulation.md 9). Each step the owned
+// particles within one kernel support of a plane get a mirror image behind
+// it: position and velocity reflected (no-slip: velocity reversed), the
+// deviatoric stress and the artificial stress reflected (M S M with
+// M = I - 2 n n^T), scalars copied. The images complete the kernel sums of
+// the particles near the plane exactly as a mirror-symmetric continuation of
+// the body would, which is what a frictionless rigid wall or a symmetry
+// plane is. Ghost fields are refreshed at every point where passes read
+// them: after the kick (velocity), before pair pass 2 (state), before the
+// correction (AV parts).
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "api/scene.hpp"
+#include "pipeline/pass.hpp"
+
+namespace sphlua {
+
+template <int D>
+struct MirrorPlane {
+  using Vec = typename Dim<D>::Vec;
+  Vec point, n;  // n: unit normal into the material
+  bool no_slip = false;
+  typename Dim<D>::Mat M;  // reflection I - 2 n n^T
+  Mat3 M3;
+};
+
+template <int D>
+class MirrorGhosts {
+ public:
+  using Vec = typename Dim<D>::Vec;
+  using Mat = typename Dim<D>::Mat;
+
+  MirrorGhosts(const std::vector<PlaneSpec>& planes, Real support) : support_(support) {
+    for (const auto& ps : planes) {
+      MirrorPlane<D> pl;
+      for (int d = 0; d < D; ++d) { pl.point[d] = ps.point[d]; pl.n[d] = ps.normal[d]; }
+      pl.n.normalize();
+      pl.no_slip = ps.kind == PlaneKind::NoSlip;
+      pl.M = Mat::Identity() - 2.0 * pl.n * pl.n.transpose();
+      pl.M3 = Mat3::Identity();
+      pl.M3.template topLeftCorner<D, D>() = pl.M;
+      planes_.push_back(pl);
+    }
+  }
+  bool empty() const { return planes_.empty(); }
+  std::size_t planes() const { return planes_.size(); }
+
+  // Particles that crossed a plane in the drift are put back by specular
+  // reflection: at finite resolution a fast impact can push one through the
+  // mirror layer, and a particle behind its own mirror would be pulled on.
+  void reflect_penetrating(Particles<D>& P) const {
+    for (const auto& pl : planes_)
+      for (std::size_t i = 0; i < P.owned; ++i) {
+        const Real d = (P.x[i] - pl.point).dot(pl.n);
+        if (d >= 0) continue;
+        P.x[i] -= 2.0 * d * pl.n;
+        const Real vn = P.v[i].dot(pl.n);
+        if (vn < 0) P.v[i] -= 2.0 * vn * pl.n;
+      }
+  }
+
+  void rebuild(Particles<D>& P) {
+    src_.clear();
+    plane_of_.clear();
+    for (std::size_t k = 0; k < planes_.size(); ++k) {
+      const auto& pl = planes_[k];
+      for (std::size_t i = 0; i < P.owned; ++i) {
+        const Real d = (P.x[i] - pl.point).dot(pl.n);
+        if (d < support_ * P.h[i]) { src_.push_back(static_cast<int>(i)); plane_of_.push_back(static_cast<int>(k)); }
+      }
+    }
+    P.resize_ghosts(src_.size());
+    for (std::size_t g = 0; g < src_.size(); ++g) {
+      const std::size_t i = src_[g], k = P.owned + g;
+      const auto& pl = planes_[plane_of_[g]];
+      P.x[k] = P.x[i] - 2.0 * (P.x[i] - pl.point).dot(pl.n) * pl.n;
+      P.m[k] = P.m[i]; P.h[k] = P.h[i]; P.rho0[k] = P.rho0[i];
+      P.body[k] = P.body[i]; P.material[k] = P.material[i]; P.fixed[k] = 1;
+    }
+    sync_velocity(P);
+    sync_state(P);
+  }
+
+  void sync_velocity(Particles<D>& P) const {
+    for (std::size_t g = 0; g < src_.size(); ++g) {
+      const auto& pl = planes_[plane_of_[g]];
+      const Vec& v = P.v[src_[g]];
+      P.v[P.owned + g] = pl.no_slip ? Vec(-v) : Vec(pl.M * v);
+    }
+  }
+
+  void sync_state(Particles<D>& P) const {
+    for (std::size_t g = 0; g < src_.size(); ++g) {
+      const std::size_t i = src_[g], k = P.owned + g;
+      const auto& pl = planes_[plane_of_[g]];
+      P.rho[k] = P.rho[i]; P.p[k] = P.p[i]; P.c[k] = P.c[i]; P.e[k] = P.e[i];
+      if (P.fields.strength) P.S[k] = pl.M3 * P.S[i] * pl.M3;
+      if (P.fields.artificial_stress) P.R[k] = pl.M * P.R[i] * pl.M;
+    }
+  }
+
+  void sync_av(Particles<D>& P) const {
+    for (std::size_t g = 0; g < src_.size(); ++g) {
+      const std::size_t i = src_[g], k = P.owned + g;
+      const auto& pl = planes_[plane_of_[g]];
+      P.a_av[k] = pl.M * P.a_av[i];
+      P.de_av[k] = P.de_av[i];
+    }
+  }
+
+ private:
+  std::vector<MirrorPlane<D>> planes_;
+  Real support_;
+  std::vector<int> src_, plane_of_;
+};
+
+// The hooks of the mirror into the pipeline, one small pass per sync point.
+enum class MirrorHook { Rebuild, Velocity, State, Viscosity };
+
+template <int D>
+class MirrorPass final : public Pass<D> {
+ public:
+  MirrorPass(std::shared_ptr<MirrorGhosts<D>> m, MirrorHook hook) : m_(std::move(m)), hook_(hook) {}
+  std::string name() const override {
+    switch (hook_) {
+      case MirrorHook::Rebuild: return "mirror_ghosts";
+      case MirrorHook::Velocity: return "mirror_sync_velocity";
+      case MirrorHook::State: return "mirror_sync_state";
+      case MirrorHook::Viscosity: return "mirror_sync_av";
+    }
+    return "?";
+  }
+  Stage stage() const override {
+    switch (hook_) {
+      case MirrorHook::Rebuild: return Stage::Neighbours;
+      case MirrorHook::Velocity: return Stage::Work;
+      case MirrorHook::State: return Stage::Eos;
+      case MirrorHook::Viscosity: return Stage::Correction;
+    }
+    return Stage::Neighbours;
+  }
+  std::string terms() const override {
+    switch (hook_) {
+      case MirrorHook::Rebuild:
+        return std::to_string(m_->planes()) + " rigid plane(s): reflect crossings, rebuild mirror ghosts";
+      case MirrorHook::Velocity: return "ghost velocities from their sources";
+      case MirrorHook::State: return "ghost rho, p, c, e, S from their sources";
+      case MirrorHook::Viscosity: return "ghost AV accelerations from their sources";
+    }
+    return "";
+  }
+  void run(StepContext<D>& ctx) override {
+    switch (hook_) {
+      case MirrorHook::Rebuild: m_->reflect_penetrating(ctx.P); m_->rebuild(ctx.P); break;
+      case MirrorHook::Velocity: m_->sync_velocity(ctx.P); break;
+      case MirrorHook::State: m_->sync_state(ctx.P); break;
+      case MirrorHook::Viscosity: m_->sync_av(ctx.P); break;
+    }
+  }
+
+ private:
+  std::shared_ptr<MirrorGhosts<D>> m_;
+  MirrorHook hook_;
+};
+
+}  // namespace sphlua
