@@ -35,7 +35,8 @@ const char* strength_name(StrengthKind k) {
   switch (k) {
     case StrengthKind::None: return "none (hydrodynamic)";
     case StrengthKind::Elastic: return "elastic";
-    case StrengthKind::VonMises: return "von Mises perfectly plastic";
+    case StrengthKind::VonMises: return "von Mises";
+    case StrengthKind::JohnsonCook: return "Johnson-Cook";
   }
   return "?";
 }
@@ -133,10 +134,18 @@ void Engine<D>::build_pipeline() {
       if (P_.material[i] == static_cast<int>(mi)) idx.push_back(static_cast<int>(i));
     if (idx.empty()) continue;
     const Real mu = mat.strength.kind == StrengthKind::None ? 0.0 : mat.strength.mu;
-    if (mat.strength.kind == StrengthKind::Elastic)
-      pipe_.add(std::make_unique<StrengthPass<D, false>>(mat.name, mu, 0.0, idx));
-    else if (mat.strength.kind == StrengthKind::VonMises)
-      pipe_.add(std::make_unique<StrengthPass<D, true>>(mat.name, mu, mat.strength.yield, idx));
+    const auto& st = mat.strength;
+    if (st.kind == StrengthKind::Elastic)
+      pipe_.add(std::make_unique<StrengthPass<D, NoYield>>(mat.name, mu, NoYield{}, idx));
+    else if (st.kind == StrengthKind::VonMises && st.hardening == 0.0)
+      pipe_.add(std::make_unique<StrengthPass<D, PerfectPlasticity>>(mat.name, mu, PerfectPlasticity{st.yield}, idx));
+    else if (st.kind == StrengthKind::VonMises)
+      pipe_.add(std::make_unique<StrengthPass<D, LinearHardening>>(mat.name, mu, LinearHardening{st.yield, st.hardening}, idx));
+    else if (st.kind == StrengthKind::JohnsonCook) {
+      const auto& j = st.jc;
+      pipe_.add(std::make_unique<StrengthPass<D, JohnsonCook>>(
+          mat.name, mu, JohnsonCook{j.A, j.B, j.n, j.C, j.epsdot0, j.m, j.T_room, j.T_melt, j.cv}, idx));
+    }
     std::visit([&](const auto& eos) {
       using E = std::decay_t<decltype(eos)>;
       pipe_.add(std::make_unique<EosPass<D, E>>(mat.name, eos, mu, idx, eos_name(mat.eos.kind)));
@@ -197,6 +206,9 @@ std::string Engine<D>::describe() const {
     o << ", strength " << strength_name(m.strength.kind);
     if (m.strength.kind != StrengthKind::None) o << " (mu " << m.strength.mu;
     if (m.strength.kind == StrengthKind::VonMises) o << ", yield " << m.strength.yield;
+    if (m.strength.kind == StrengthKind::VonMises && m.strength.hardening > 0) o << ", hardening " << m.strength.hardening;
+    if (m.strength.kind == StrengthKind::JohnsonCook)
+      o << ", A " << m.strength.jc.A << ", B " << m.strength.jc.B << ", n " << m.strength.jc.n << ", C " << m.strength.jc.C;
     if (m.strength.kind != StrengthKind::None) o << ")";
     o << "\n";
   }

@@ -26,12 +26,20 @@ struct EosSpec {
   MgTension tension = MgTension::Linear;
 };
 
-enum class StrengthKind { None, Elastic, VonMises };
+enum class StrengthKind { None, Elastic, VonMises, JohnsonCook };
+
+// Johnson & Cook (1983): Y = (A + B eps_p^n) (1 + C ln(epsdot / epsdot0)) (1 - T*^m),
+// T* = (T - T_room) / (T_melt - T_room), T = T_room + e / cv.
+struct JohnsonCookSpec {
+  double A = 0, B = 0, n = 1, C = 0, epsdot0 = 1.0, m = 1, T_room = 293.0, T_melt = 0, cv = 0;
+};
 
 struct StrengthSpec {
   StrengthKind kind = StrengthKind::None;
-  double mu = 0.0;     // shear modulus [Pa]
-  double yield = 0.0;  // von Mises yield stress [Pa]
+  double mu = 0.0;          // shear modulus [Pa]
+  double yield = 0.0;       // von Mises initial yield stress [Pa]
+  double hardening = 0.0;   // von Mises linear isotropic hardening modulus H: Y = yield + H eps_p
+  JohnsonCookSpec jc;
 };
 
 struct MaterialSpec {

@@ -26,9 +26,20 @@ void validate_material(const MaterialSpec& m) {
   }
   if (m.strength.kind != StrengthKind::None)
     require(std::isfinite(m.strength.mu) && m.strength.mu > 0, "strength.mu", who + "strength needs mu > 0");
-  if (m.strength.kind == StrengthKind::VonMises)
+  if (m.strength.kind == StrengthKind::VonMises) {
     require(std::isfinite(m.strength.yield) && m.strength.yield > 0, "strength.yield",
             who + "von Mises needs yield > 0");
+    require(std::isfinite(m.strength.hardening) && m.strength.hardening >= 0, "strength.hardening",
+            who + "the hardening modulus must be >= 0");
+  }
+  if (m.strength.kind == StrengthKind::JohnsonCook) {
+    const auto& j = m.strength.jc;
+    require(j.A > 0, "strength.A", who + "Johnson-Cook needs A > 0");
+    require(j.B >= 0 && j.n > 0, "strength.B", who + "Johnson-Cook needs B >= 0 and n > 0");
+    require(j.C >= 0 && j.epsdot0 > 0, "strength.C", who + "Johnson-Cook needs C >= 0 and epsdot0 > 0");
+    require(j.cv >= 0 && (j.cv == 0 || (j.T_melt > j.T_room && j.m > 0)), "strength.T_melt",
+            who + "Johnson-Cook thermal softening needs cv > 0, T_melt > T_room and m > 0 (or cv = 0: none)");
+  }
 }
 
 void validate(const SceneSpec& s) {

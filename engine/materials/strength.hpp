@@ -3,6 +3,7 @@
 //   von Mises perfectly plastic: radial return onto sqrt(3 J2) = Y, J2 = S:S/2.
 // Tensors are 3x3 in every dimension (see core/types.hpp).
 #pragma once
+#include <algorithm>
 #include <cmath>
 
 #include "core/types.hpp"
@@ -27,11 +28,45 @@ inline Mat3 jaumann_update(const Mat3& S, const Mat3& L, Real mu, Real dt) {
 inline Real von_mises(const Mat3& S) { return std::sqrt(1.5 * (S.array() * S.array()).sum()); }
 
 // Radial return; returns the plastic strain increment (0 when elastic).
-inline Real radial_return(Mat3& S, Real mu, Real yield) {
+// With linear hardening modulus H the consistent increment is
+// (q - Y) / (3 mu + H) and S lands on Y + H d_eps_p.
+inline Real radial_return(Mat3& S, Real mu, Real yield, Real H = 0.0) {
   const Real q = von_mises(S);
   if (q <= yield) return 0.0;
-  S *= yield / q;
-  return (q - yield) / (3.0 * mu);
+  const Real deps = (q - yield) / (3.0 * mu + H);
+  S *= (yield + H * deps) / q;
+  return deps;
 }
+
+// Yield models: the flow stress as a function of the particle's state.
+struct PerfectPlasticity {
+  Real Y;
+  static constexpr const char* name = "von Mises perfectly plastic";
+  Real yield(Real /*eps_p*/, Real /*rate*/, Real /*e*/) const { return Y; }
+  Real modulus() const { return 0.0; }
+};
+
+struct LinearHardening {
+  Real Y0, H;
+  static constexpr const char* name = "von Mises, linear isotropic hardening";
+  Real yield(Real eps_p, Real, Real) const { return Y0 + H * eps_p; }
+  Real modulus() const { return H; }
+};
+
+struct JohnsonCook {
+  Real A, B, n, C, epsdot0, m, T_room, T_melt, cv;
+  static constexpr const char* name = "Johnson-Cook";
+  Real yield(Real eps_p, Real rate, Real e) const {
+    const Real strain = A + B * (eps_p > 0 ? std::pow(eps_p, n) : 0.0);
+    const Real r = rate > epsdot0 ? 1.0 + C * std::log(rate / epsdot0) : 1.0;
+    Real thermal = 1.0;
+    if (cv > 0 && T_melt > T_room) {
+      const Real Ts = std::clamp(e / cv / (T_melt - T_room), 0.0, 1.0);
+      thermal = 1.0 - std::pow(Ts, m);
+    }
+    return strain * r * thermal;
+  }
+  Real modulus() const { return 0.0; }  // explicit: the return uses the flow stress at the current state
+};
 
 }  // namespace sphlua

@@ -7,6 +7,7 @@
 #pragma once
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "materials/eos.hpp"
@@ -43,16 +44,21 @@ class EosPass final : public Pass<D> {
   std::string kind_;
 };
 
-template <int D, bool Plastic>
+// No yield model: elastic.
+struct NoYield {
+  static constexpr const char* name = "elastic";
+};
+
+template <int D, class Yield>
 class StrengthPass final : public Pass<D> {
  public:
-  StrengthPass(std::string material, Real mu, Real yield, std::vector<int> idx)
+  static constexpr bool plastic = !std::is_same_v<Yield, NoYield>;
+  StrengthPass(std::string material, Real mu, Yield yield, std::vector<int> idx)
       : material_(std::move(material)), mu_(mu), yield_(yield), idx_(std::move(idx)) {}
   std::string name() const override { return "strength[" + material_ + "]"; }
   Stage stage() const override { return Stage::Constitutive; }
   std::string terms() const override {
-    return std::string("Jaumann-rate elastic deviatoric stress") +
-           (Plastic ? ", von Mises radial return (perfectly plastic)" : "");
+    return std::string("Jaumann-rate deviatoric stress") + (plastic ? std::string(", radial return: ") + Yield::name : "");
   }
   void run(StepContext<D>& ctx) override {
     auto& P = ctx.P;
@@ -60,14 +66,21 @@ class StrengthPass final : public Pass<D> {
     for (int i : idx_) {
       const Mat3 L3 = embed<D>(P.L[i]);
       Mat3 S1 = jaumann_update(P.S[i], L3, mu_, dt);
-      if constexpr (Plastic) P.eps_p[i] += radial_return(S1, mu_, yield_);
+      if constexpr (plastic) {
+        // equivalent strain rate sqrt(2/3 D':D') for rate-dependent models
+        const Mat3 Dd = deviator(0.5 * (L3 + L3.transpose()));
+        const Real rate = std::sqrt(2.0 / 3.0 * (Dd.array() * Dd.array()).sum());
+        const Real Y = yield_.yield(P.eps_p[i], rate, P.e[i]);
+        P.eps_p[i] += radial_return(S1, mu_, Y, yield_.modulus());
+      }
       P.S[i] = S1;
     }
   }
 
  private:
   std::string material_;
-  Real mu_, yield_;
+  Real mu_;
+  Yield yield_;
   std::vector<int> idx_;
 };
 

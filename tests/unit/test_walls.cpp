@@ -55,7 +55,9 @@ TEST_CASE("walls: nothing crosses a plane in a 2-D impact", "[walls]") {
   m.name = "steel";
   m.rho0 = 7850;
   m.eos.K = 160e9;
-  m.strength = {StrengthKind::VonMises, 80e9, 0.6e9};
+  m.strength.kind = StrengthKind::VonMises;
+  m.strength.mu = 80e9;
+  m.strength.yield = 0.6e9;
   s.materials.push_back(m);
   BodySpec b;
   b.name = "block";
