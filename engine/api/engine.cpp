@@ -30,7 +30,15 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-const char* eos_name(EosKind k) { return k == EosKind::Linear ? "linear" : "Mie-Grueneisen"; }
+const char* eos_name(EosKind k) {
+  switch (k) {
+    case EosKind::Linear: return "linear";
+    case EosKind::MieGruneisen: return "Mie-Grueneisen";
+    case EosKind::Tait: return "Tait";
+    case EosKind::IdealGas: return "ideal gas";
+  }
+  return "?";
+}
 const char* strength_name(StrengthKind k) {
   switch (k) {
     case StrengthKind::None: return "none (hydrodynamic)";
@@ -201,6 +209,8 @@ std::string Engine<D>::describe() const {
   for (const auto& m : scene_.materials) {
     o << "  " << m.name << ": rho0 " << m.rho0 << ", EOS " << eos_name(m.eos.kind);
     if (m.eos.kind == EosKind::Linear) o << " (K " << m.eos.K << ")";
+    else if (m.eos.kind == EosKind::Tait) o << " (c0 " << m.eos.c0 << ", gamma " << m.eos.gamma << ")";
+    else if (m.eos.kind == EosKind::IdealGas) o << " (gamma " << m.eos.gamma << ")";
     else o << " (C " << m.eos.C << ", S " << m.eos.S << ", Gamma " << m.eos.Gamma << ", tension "
            << (m.eos.tension == MgTension::Linear ? "linear" : "cubic") << ")";
     o << ", strength " << strength_name(m.strength.kind);

@@ -12,7 +12,9 @@ namespace sphlua {
 
 using Vec3 = std::array<double, 3>;
 
-enum class EosKind { Linear, MieGruneisen };
+// Tait: P = rho0 c0^2 / gamma ((rho/rho0)^gamma - 1) (gamma = 1: the
+// stiffened-gas / isothermal P = c0^2 (rho - rho0)); ideal gas P = (gamma - 1) rho e.
+enum class EosKind { Linear, MieGruneisen, Tait, IdealGas };
 // Tensile branch of Mie-Grueneisen (formulation.md 4): linear a0*eta (default,
 // Libersky et al. 1993) or the seed paper's a0*eta^3.
 enum class MgTension { Linear, Cubic };
@@ -24,6 +26,8 @@ struct EosSpec {
   double S = 0.0;      // Mie-Grueneisen: Hugoniot slope
   double Gamma = 0.0;  // Mie-Grueneisen: Grueneisen coefficient
   MgTension tension = MgTension::Linear;
+  double c0 = 0.0;     // Tait: reference sound speed [m/s]
+  double gamma = 0.0;  // Tait exponent (>= 1) or ideal-gas ratio of specific heats (> 1)
 };
 
 enum class StrengthKind { None, Elastic, VonMises, JohnsonCook };

@@ -19,6 +19,12 @@ void validate_material(const MaterialSpec& m) {
   require(std::isfinite(m.rho0) && m.rho0 > 0, "rho0", who + "rho0 must be > 0");
   if (m.eos.kind == EosKind::Linear) {
     require(std::isfinite(m.eos.K) && m.eos.K > 0, "eos.K", who + "the linear EOS needs K > 0");
+  } else if (m.eos.kind == EosKind::Tait) {
+    require(std::isfinite(m.eos.c0) && m.eos.c0 > 0, "eos.c0", who + "Tait needs c0 > 0");
+    require(std::isfinite(m.eos.gamma) && m.eos.gamma >= 1, "eos.gamma", who + "Tait needs gamma >= 1");
+  } else if (m.eos.kind == EosKind::IdealGas) {
+    require(std::isfinite(m.eos.gamma) && m.eos.gamma > 1, "eos.gamma", who + "an ideal gas needs gamma > 1");
+    require(m.strength.kind == StrengthKind::None, "strength", who + "an ideal gas has no strength");
   } else {
     require(std::isfinite(m.eos.C) && m.eos.C > 0, "eos.C", who + "Mie-Grueneisen needs C > 0");
     require(std::isfinite(m.eos.S) && m.eos.S >= 0, "eos.S", who + "Mie-Grueneisen needs S >= 0");

@@ -3,6 +3,7 @@
 // material range (std::visit outside the particle loop), never per particle.
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <variant>
 
 #include "api/scene.hpp"
@@ -56,11 +57,37 @@ struct MieGrueneisenEos {
   }
 };
 
-using Eos = std::variant<LinearEos, MieGrueneisenEos>;
+// Tait (weakly compressible liquids): P = B ((rho/rho0)^gamma - 1), B = rho0 c0^2 / gamma.
+struct TaitEos {
+  Real rho0, c0, gamma;
+  EosState operator()(Real rho, Real /*e*/) const {
+    const Real B = rho0 * c0 * c0 / gamma;
+    const Real r = rho / rho0;
+    const Real rg = gamma == 1.0 ? r : std::pow(r, gamma);
+    return {B * (rg - 1.0), c0 * c0 * rg / r};  // dP/drho = c0^2 (rho/rho0)^(gamma-1)
+  }
+};
+
+// Ideal gas: P = (gamma - 1) rho e, isentropic c^2 = gamma P / rho.
+struct IdealGasEos {
+  Real gamma;
+  EosState operator()(Real rho, Real e) const {
+    const Real p = (gamma - 1.0) * rho * std::max(e, 0.0);
+    return {p, std::max(gamma * p / rho, 1e-30)};
+  }
+};
+
+using Eos = std::variant<LinearEos, MieGrueneisenEos, TaitEos, IdealGasEos>;
 
 inline Eos make_eos(const MaterialSpec& m) {
-  if (m.eos.kind == EosKind::Linear) return LinearEos{m.rho0, m.eos.K};
-  return MieGrueneisenEos{m.rho0, m.eos.C, m.eos.S, m.eos.Gamma, m.eos.tension == MgTension::Cubic};
+  switch (m.eos.kind) {
+    case EosKind::Linear: return LinearEos{m.rho0, m.eos.K};
+    case EosKind::MieGruneisen:
+      return MieGrueneisenEos{m.rho0, m.eos.C, m.eos.S, m.eos.Gamma, m.eos.tension == MgTension::Cubic};
+    case EosKind::Tait: return TaitEos{m.rho0, m.eos.c0, m.eos.gamma};
+    case EosKind::IdealGas: return IdealGasEos{m.eos.gamma};
+  }
+  return LinearEos{m.rho0, m.eos.K};
 }
 
 }  // namespace sphlua
