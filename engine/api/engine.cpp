@@ -12,6 +12,7 @@
 #include "io/series_csv.hpp"
 #include "io/snapshot_writer.hpp"
 #include "kernels/cubic_spline.hpp"
+#include "kernels/wendland_c2.hpp"
 #include "neighbors/neighbour_pass.hpp"
 #include "physics/artificial_stress.hpp"
 #include "physics/body_force_pass.hpp"
@@ -106,7 +107,13 @@ void Engine<D>::build_particles() {
 
 template <int D>
 void Engine<D>::build_pipeline() {
-  using K = CubicSpline<D>;
+  if (scene_.kernel == KernelKind::WendlandC2) build_pipeline_with<WendlandC2<D>>();
+  else build_pipeline_with<CubicSpline<D>>();
+}
+
+template <int D>
+template <class K>
+void Engine<D>::build_pipeline_with() {
   const bool strength = P_.fields.strength;
   const bool av = scene_.viscosity.enabled;
   const bool multibody = scene_.bodies.size() > 1;
@@ -195,7 +202,7 @@ std::vector<std::string> Engine<D>::passes() const {
 template <int D>
 std::string Engine<D>::describe() const {
   std::ostringstream o;
-  o << "scene: dim " << D << ", " << P_.owned << " particles, kernel cubic spline, hdx " << scene_.hdx << ", ";
+  o << "scene: dim " << D << ", " << P_.owned << " particles, kernel " << (scene_.kernel == KernelKind::WendlandC2 ? "Wendland C2" : "cubic spline") << ", hdx " << scene_.hdx << ", ";
   if (scene_.dt > 0) o << "fixed dt " << scene_.dt;
   else o << "CFL " << scene_.cfl;
   o << ", t_end " << scene_.t_end << "\n";

@@ -50,6 +50,8 @@ class Engine final : public Simulation, private StepView {
 
   void build_particles();
   void build_pipeline();
+  template <class K>
+  void build_pipeline_with();
   void start();
   void one_step();
   double next_dt() const;

@@ -53,7 +53,7 @@ struct MaterialSpec {
   StrengthSpec strength;
 };
 
-enum class KernelKind { CubicSpline };
+enum class KernelKind { CubicSpline, WendlandC2 };
 
 struct ViscositySpec {
   bool enabled = true;

@@ -11,6 +11,7 @@ namespace sphlua {
 template <int D>
 struct CubicSpline {
   static constexpr Real support = 2.0;  // in units of h
+  static constexpr const char* name = "cubic spline";
   static constexpr Real sigma() {
     if constexpr (D == 1) return 2.0 / 3.0;
     else if constexpr (D == 2) return 10.0 / (7.0 * std::numbers::pi);

@@ -1,0 +1,46 @@
+// Wendland C2 kernel (Wendland 1995; Dehnen & Aly 2012 normalisation),
+// support 2h, q = r/h, u = q/2:
+//   1-D: W = 5/(8h)        (1 - u)^3 (1 + 3u)
+//   2-D: W = 7/(4 pi h^2)  (1 - u)^4 (1 + 4u)
+//   3-D: W = 21/(16 pi h^3)(1 - u)^4 (1 + 4u)
+// Positive Fourier transform: no pairing instability at large hdx, the reason
+// to prefer it over the cubic spline for 2-D and 3-D solids.
+#pragma once
+#include <numbers>
+
+#include "core/types.hpp"
+
+namespace sphlua {
+
+template <int D>
+struct WendlandC2 {
+  static constexpr Real support = 2.0;
+  static constexpr const char* name = "Wendland C2";
+  static constexpr Real sigma() {
+    if constexpr (D == 1) return 5.0 / 8.0;
+    else if constexpr (D == 2) return 7.0 / (4.0 * std::numbers::pi);
+    else return 21.0 / (16.0 * std::numbers::pi);
+  }
+  static Real norm(Real h) {
+    Real hd = h;
+    for (int k = 1; k < D; ++k) hd *= h;
+    return sigma() / hd;
+  }
+  static Real W(Real r, Real h) {
+    const Real u = 0.5 * r / h;
+    if (u >= 1.0) return 0.0;
+    const Real t = 1.0 - u;
+    if constexpr (D == 1) return norm(h) * t * t * t * (1.0 + 3.0 * u);
+    else return norm(h) * t * t * t * t * (1.0 + 4.0 * u);
+  }
+  static Real dWdr(Real r, Real h) {
+    const Real u = 0.5 * r / h;
+    if (u >= 1.0) return 0.0;
+    const Real t = 1.0 - u;
+    // d/du, then du/dr = 1/(2h)
+    if constexpr (D == 1) return norm(h) * (-12.0 * u * t * t) * 0.5 / h;
+    else return norm(h) * (-20.0 * u * t * t * t) * 0.5 / h;
+  }
+};
+
+}  // namespace sphlua
