@@ -180,10 +180,20 @@ void Engine<D>::build_pipeline_with() {
   if (g.squaredNorm() > 0) pipe_.add(std::make_unique<BodyForcePass<D>>(g));
 
   if (correction && mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::Viscosity));
-  if (correction)
+  if (correction) {
+    const Real lambda = scene_.correction.lambda;
     pipe_.add(dispatch_bools([&]<bool C>() -> PassPtr {
-      return std::make_unique<ShawReidCorrectionPass<D, K, C>>(scene_.correction.lambda);
+      switch (scene_.correction.form) {
+        case CorrectionForm::Shepard:
+          return std::make_unique<ShawReidCorrectionPass<D, K, C, CorrectionVariant::Shepard>>(lambda);
+        case CorrectionForm::Conservative:
+          return std::make_unique<ShawReidCorrectionPass<D, K, C, CorrectionVariant::Conservative>>(lambda);
+        default: return std::make_unique<ShawReidCorrectionPass<D, K, C, CorrectionVariant::Paper>>(lambda);
+      }
     }, contact));
+    if (scene_.correction.form == CorrectionForm::Conservative)
+      pipe_.add(std::make_unique<CorrectionWorkPass<D>>(lambda));
+  }
   else if (scene_.correction.kind != CorrectionKind::Off)
     notes_.push_back("correction requested but viscosity is off: there is no AV to correct, no correction pass");
   if (multibody && !contact)
@@ -234,7 +244,11 @@ std::string Engine<D>::describe() const {
     o << "Monaghan, alpha " << scene_.viscosity.alpha << ", beta " << scene_.viscosity.beta << ", eta "
       << scene_.viscosity.eta << "\n";
   else o << "off\n";
-  o << "correction: " << (P_.fields.correction ? "shaw-reid" : "off") << "\n";
+  o << "correction: ";
+  if (!P_.fields.correction) o << "off\n";
+  else o << "shaw-reid, form "
+         << (scene_.correction.form == CorrectionForm::Paper ? "paper" : scene_.correction.form == CorrectionForm::Shepard ? "shepard" : "conservative")
+         << ", lambda " << scene_.correction.lambda << "\n";
   o << "contact: "
     << (scene_.contact == ContactMode::CompressionOnly ? "compression-only" : "continuum")
     << (scene_.bodies.size() > 1 ? "" : " (one body: no inter-body pairs)") << "\n";

@@ -64,9 +64,14 @@ struct ViscositySpec {
 
 enum class CorrectionKind { Off, ShawReid };
 
+// Paper: the kernel sum of Shaw & Reid (2009). Shepard: normalised by the
+// kernel sum of volumes. Conservative: exact momentum and energy bookkeeping.
+enum class CorrectionForm { Paper, Shepard, Conservative };
+
 struct CorrectionSpec {
   CorrectionKind kind = CorrectionKind::Off;
   double lambda = 1.0;
+  CorrectionForm form = CorrectionForm::Paper;
 };
 
 // How particles of different bodies interact (formulation.md 9).
