@@ -137,9 +137,9 @@ void Engine<D>::build_pipeline_with() {
   if (P_.fields.xsph) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps));
   if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::Rebuild));
   pipe_.add(std::make_unique<NeighbourPass<D, K>>());
-  pipe_.add(dispatch_bools([&]<bool S, bool C>() -> PassPtr {
-    return std::make_unique<ContinuityPass<D, S, C>>(scene_.hdx);
-  }, strength, contact));
+  pipe_.add(dispatch_bools([&]<bool S, bool C, bool Vol>() -> PassPtr {
+    return std::make_unique<ContinuityPass<D, S, C, Vol>>(scene_.hdx);
+  }, strength, contact, scene_.volume_continuity));
 
   // Point passes: one per material, each with its model as a template argument.
   for (std::size_t mi = 0; mi < scene_.materials.size(); ++mi) {

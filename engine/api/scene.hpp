@@ -136,6 +136,7 @@ struct SceneSpec {
   ViscositySpec viscosity;
   CorrectionSpec correction;
   ContactMode contact = ContactMode::CompressionOnly;
+  bool volume_continuity = false;  // continuity in the volume form (formulation.md 3)
   ArtificialStressSpec artificial_stress;
   XsphSpec xsph;
   std::vector<PlaneSpec> planes;

@@ -1,5 +1,7 @@
 // Pair pass 1 (formulation.md 3 and 11.3), with the velocity of the half step:
 //   d rho_i/dt = sum_j m_j v_ij . grad_i W_ij
+//   (volume form, option: rho_i sum_j (m_j/rho_j) v_ij . grad_i W_ij, better
+//    where neighbours have very different masses: bonded heavy blocks, two materials)
 //   L_i        = - sum_j (m_j/rho_j) v_ij (x) grad_i W_ij        (Strength only)
 // Contact (compression-only, several bodies), decided first, per pair of
 // bodies: two bodies act as one continuum while the net force between them
@@ -20,14 +22,15 @@
 
 namespace sphlua {
 
-template <int D, bool Strength, bool Contact>
+template <int D, bool Strength, bool Contact, bool Volume = false>
 class ContinuityPass final : public Pass<D> {
  public:
   explicit ContinuityPass(Real hdx = 1.0) : hdx_(hdx) {}
   std::string name() const override { return "continuity"; }
   Stage stage() const override { return Stage::Pair1; }
   std::string terms() const override {
-    std::string t = "d rho/dt (continuity)";
+    std::string t = Volume ? "d rho/dt (continuity, volume form rho_i sum (m_j/rho_j) v_ij . grad W)"
+                           : "d rho/dt (continuity)";
     if (Strength) t += ", velocity gradient L";
     if (Contact) t += ", compression-only contact (bodies released when the force between them turns tensile)";
     return t;
@@ -49,17 +52,27 @@ class ContinuityPass final : public Pass<D> {
       const Vec g = pr.F * pr.xij;
       const Vec vij = P.v[i] - P.v[j];
       const Real vdw = vij.dot(g);
-      P.drho[i] += P.m[j] * vdw;
-      P.drho[j] += P.m[i] * vdw;
+      if constexpr (Volume) {
+        P.drho[i] += P.m[j] / P.rho[j] * vdw;
+        P.drho[j] += P.m[i] / P.rho[i] * vdw;
+      } else {
+        P.drho[i] += P.m[j] * vdw;
+        P.drho[j] += P.m[i] * vdw;
+      }
       if constexpr (Strength) {
         const typename Dim<D>::Mat vg = vij * g.transpose();
         P.L[i] -= (P.m[j] / P.rho[j]) * vg;
         P.L[j] -= (P.m[i] / P.rho[i]) * vg;
       }
     }
+    if constexpr (Volume) volume_scale(ctx);
   }
 
  private:
+  void volume_scale(StepContext<D>& ctx) {
+    auto& P = ctx.P;
+    for (std::size_t i = 0; i < P.size(); ++i) P.drho[i] *= P.rho[i];
+  }
   void decide_contact(StepContext<D>& ctx) {
     using Vec = typename Dim<D>::Vec;
     const auto& P = ctx.P;

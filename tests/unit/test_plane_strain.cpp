@@ -92,3 +92,36 @@ TEST_CASE("fixed particles keep their prescribed motion and push back", "[bounda
   INFO("rod mean velocity after impact " << v_rod);
   CHECK(v_rod < -4.0);
 }
+
+TEST_CASE("volume-form continuity: same rods physics, exact for uniform mass", "[continuity]") {
+  // With equal masses and densities near rho0 the two forms differ only by
+  // rho_i / rho_j - 1 = O(strain): the rods' contact stress agrees to 0.1 %.
+  SceneSpec s;
+  s.dim = 1;
+  s.dt = 2e-8;
+  s.max_steps = 500;
+  MaterialSpec al;
+  al.name = "al";
+  al.rho0 = 2700;
+  al.eos.K = 70e9;
+  s.materials.push_back(al);
+  BodySpec rod;
+  rod.name = "rod";
+  rod.dx = 0.1 / 100;
+  rod.x = lattice_fill(*make_segment(-0.1, 0.0), 1, rod.dx);
+  rod.v.assign(rod.x.size(), {10.0, 0, 0});
+  s.bodies = {rod};
+  s.planes.push_back({"wall", {0, 0, 0}, {-1, 0, 0}, PlaneKind::FreeSlip});
+  auto a = Simulation::create(s);
+  s.volume_continuity = true;
+  auto b = Simulation::create(s);
+  a->advance(500);
+  b->advance(500);
+  const Selection near{0, 60, 40};
+  const double sa = a->state().reduce("sigma_xx", Reduce::Mean, near);
+  const double sb = b->state().reduce("sigma_xx", Reduce::Mean, near);
+  CHECK(sb == Approx(sa).epsilon(1e-3));
+  CHECK(sb != sa);  // and the option really changes the computation
+  CHECK(b->describe().find("volume form") != std::string::npos);
+  CHECK(a->describe().find("volume form") == std::string::npos);
+}
