@@ -550,6 +550,30 @@ long Engine<D>::particle_count(int body) const {
 }
 
 template <int D>
+long Engine<D>::detached_particles(int body, double link) const {
+  const auto [b0, b1] = range({body, 0, -1});
+  // union-find over the body's pairs closer than link * dx_ij (dx = h / hdx)
+  std::vector<long> parent(b1 - b0);
+  for (std::size_t k = 0; k < parent.size(); ++k) parent[k] = static_cast<long>(k);
+  auto find = [&](long a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (const auto& pr : pairs_.pairs) {
+    const std::size_t i = pr.i, j = pr.j;
+    if (i < b0 || i >= b1 || j < b0 || j >= b1) continue;
+    const Real reach = link * 0.5 * (P_.h[i] + P_.h[j]) / scene_.hdx;
+    if (pr.xij.squaredNorm() > reach * reach) continue;
+    parent[find(static_cast<long>(i - b0))] = find(static_cast<long>(j - b0));
+  }
+  std::map<long, long> size;
+  for (std::size_t k = 0; k < parent.size(); ++k) ++size[find(static_cast<long>(k))];
+  long largest = 0;
+  for (const auto& [root, n] : size) largest = std::max(largest, n);
+  return static_cast<long>(parent.size()) - largest;
+}
+
+template <int D>
 int Engine<D>::body_index(const std::string& name) const {
   for (std::size_t b = 0; b < scene_.bodies.size(); ++b)
     if (scene_.bodies[b].name == name) return static_cast<int>(b);

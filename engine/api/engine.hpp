@@ -44,6 +44,7 @@ class Engine final : public Simulation, private StepView {
   double reduce(const std::string& field, Reduce op, const Selection& sel) const override;
   std::vector<double> values(const std::string& field, const Selection& sel) const override;
   long particle_count(int body) const override;
+  long detached_particles(int body, double link) const override;
   int body_index(const std::string& name) const override;
   void record(const std::string& name, double value) override;
   void stop(const std::string& reason) override { stop_reason_ = reason; }

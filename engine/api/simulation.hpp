@@ -49,6 +49,10 @@ class StepView {
   virtual double reduce(const std::string& field, Reduce op, const Selection& sel = {}) const = 0;
   virtual std::vector<double> values(const std::string& field, const Selection& sel = {}) const = 0;
   virtual long particle_count(int body = -1) const = 0;
+  // Particles of `body` outside its largest cluster, clusters linking
+  // particles closer than `link` lattice spacings: 0 while the body is in
+  // one piece; a fragmenting body (tensile instability, fracture) shows it.
+  virtual long detached_particles(int body, double link = 2.0) const = 0;
   virtual int body_index(const std::string& name) const = 0;  // throws SceneError if unknown
   // Appends to the time series `name` (time = the current time).
   virtual void record(const std::string& name, double value) = 0;
