@@ -57,6 +57,11 @@ std::map<std::string, ScalarGetter> scalar_fields(const Particles<D>& P) {
       f[std::string("a_av_") + axes[d]] = [&P, d](std::size_t i) { return P.a_av[i][d]; };
     f["de_av"] = [&P](std::size_t i) { return P.de_av[i]; };
   }
+  if (P.fields.artificial_stress) {
+    for (int a = 0; a < D; ++a)
+      for (int b = a; b < D; ++b)
+        f[std::string("r_") + axes[a] + axes[b]] = [&P, a, b](std::size_t i) { return P.R[i](a, b); };
+  }
   if (P.fields.correction) {
     for (int d = 0; d < D; ++d)
       f[std::string("a_av_smooth_") + axes[d]] = [&P, d](std::size_t i) { return P.a_av_smooth[i][d]; };

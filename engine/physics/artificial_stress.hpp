@@ -43,7 +43,8 @@ class ArtificialStressPass final : public Pass<D> {
     auto& P = ctx.P;
     for (std::size_t i = 0; i < P.owned; ++i) {  // ghosts get theirs from the mirror sync
       const int k = static_cast<int>(i);
-      const auto sigma = stress_over_rho2<D, true>(P, k) * (P.rho[i] * P.rho[i]);
+      // a concrete Mat, not auto: an Eigen expression would refer to a dead temporary
+      const typename Dim<D>::Mat sigma = stress_over_rho2<D, true>(P, k) * (P.rho[i] * P.rho[i]);
       P.R[i] = artificial_stress_tensor<D>(sigma, P.rho[i], eps_);
     }
   }
