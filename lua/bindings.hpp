@@ -28,6 +28,9 @@ void register_deck_api(lua_State* L);
 // bodies.cpp: sim:body{...}
 int sim_body(lua_State* L);
 
+// planes.cpp: sim:plane{...}
+int sim_plane(lua_State* L);
+
 // hooks.cpp: sim:on_step{...}, and handing the registered callbacks to the engine.
 int sim_on_step(lua_State* L);
 void install_hooks(DeckContext& ctx, SimState& sim);

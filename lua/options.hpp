@@ -87,6 +87,8 @@ class OptionReader {
   // Rejects every key that no read asked for. Call after all reads.
   void finish();
 
+  lua_State* state() const { return L_; }
+
  private:
   [[noreturn]] void fail_choice(const char* key, const std::string& got,
                                 const std::vector<std::string>& names) const;

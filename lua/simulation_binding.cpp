@@ -31,22 +31,41 @@ bool is_file_stem(const std::string& s) {
   return true;
 }
 
-void read_viscosity(OptionReader& opt, ViscositySpec& v) {
-  switch (opt.type("viscosity")) {
+// `key = false | true | { settings }`: a boolean switches an optional effect
+// off or on with its defaults, a table switches it on with settings.
+template <class ReadSettings>
+void read_switch(OptionReader& opt, const char* key, bool& enabled, const char* example, ReadSettings read) {
+  switch (opt.type(key)) {
     case LUA_TNIL: return;
-    case LUA_TBOOLEAN: v.enabled = *opt.boolean("viscosity"); return;
+    case LUA_TBOOLEAN: enabled = *opt.boolean(key); return;
     case LUA_TTABLE: {
-      OptionReader t = opt.table("viscosity");
-      v.enabled = true;
-      v.alpha = t.number("alpha", v.alpha, Range::non_negative());
-      v.beta = t.number("beta", v.beta, Range::non_negative());
-      v.eta = t.number("eta", v.eta, Range::positive());
+      OptionReader t = opt.table(key);
+      enabled = true;
+      read(t);
       t.finish();
       return;
     }
-    default:
-      opt.fail("viscosity", "must be false or a table { alpha = 1, beta = 1, eta = 0.1 }");
+    default: {
+      opt.push(key);
+      const std::string got = type_name(opt.state(), -1);
+      opt.fail(key, std::string("must be false, true or a table ") + example + ", got " + got);
+    }
   }
+}
+
+void read_effects(OptionReader& opt, SceneSpec& sc) {
+  read_switch(opt, "viscosity", sc.viscosity.enabled, "{ alpha = 1, beta = 1, eta = 0.1 }", [&](OptionReader& t) {
+    sc.viscosity.alpha = t.number("alpha", sc.viscosity.alpha, Range::non_negative());
+    sc.viscosity.beta = t.number("beta", sc.viscosity.beta, Range::non_negative());
+    sc.viscosity.eta = t.number("eta", sc.viscosity.eta, Range::positive());
+  });
+  read_switch(opt, "artificial_stress", sc.artificial_stress.enabled, "{ eps = 0.3, n = 4 }", [&](OptionReader& t) {
+    sc.artificial_stress.eps = t.number("eps", sc.artificial_stress.eps, Range::non_negative());
+    sc.artificial_stress.n = t.number("n", sc.artificial_stress.n, Range::positive());
+  });
+  read_switch(opt, "xsph", sc.xsph.enabled, "{ eps = 0.5 }", [&](OptionReader& t) {
+    sc.xsph.eps = t.number("eps", sc.xsph.eps, Range{0.0, 1.0, false, false});
+  });
 }
 
 void read_correction(OptionReader& opt, CorrectionSpec& c) {
@@ -60,12 +79,18 @@ void read_correction(OptionReader& opt, CorrectionSpec& c) {
       const auto kind = t.choice<CorrectionKind>("kind", kinds);
       if (!kind) throw OptionError("missing required " + t.name("kind") + " ('off' or 'shaw-reid')");
       c.kind = *kind;
-      if (c.kind == CorrectionKind::ShawReid) c.lambda = t.number("lambda", c.lambda, Range::positive());
+      if (c.kind == CorrectionKind::ShawReid) {
+        c.lambda = t.number("lambda", c.lambda, Range::positive());
+        c.form = t.choice<CorrectionForm>("form", {{"paper", CorrectionForm::Paper},
+                                                   {"shepard", CorrectionForm::Shepard},
+                                                   {"conservative", CorrectionForm::Conservative}})
+                     .value_or(c.form);
+      }
       t.finish();
       return;
     }
     default:
-      opt.fail("correction", "must be 'off', 'shaw-reid' or a table { kind = 'shaw-reid', lambda = 1 }");
+      opt.fail("correction", "must be 'off', 'shaw-reid' or a table { kind = 'shaw-reid', lambda = 1, form = 'paper' }");
   }
 }
 
@@ -94,7 +119,9 @@ int simulation(lua_State* L) {
   sim->name = opt.string("name").value_or(is_file_stem(stem) ? stem : "run");
   if (!is_file_stem(sim->name))
     opt.fail("name", "'" + sim->name + "' names the output files: use letters, digits, '-', '_' and '.'");
-  sc.kernel = opt.choice<KernelKind>("kernel", {{"cubic-spline", KernelKind::CubicSpline}}).value_or(sc.kernel);
+  sc.kernel = opt.choice<KernelKind>("kernel", {{"cubic-spline", KernelKind::CubicSpline},
+                                                 {"wendland-c2", KernelKind::WendlandC2}})
+                  .value_or(sc.kernel);
   sc.hdx = opt.number("hdx", sc.hdx, Range::positive());
   sc.cfl = opt.number("cfl", sc.cfl, Range::fraction());
   sc.dt = opt.number("dt", 0.0, Range::positive());
@@ -103,11 +130,13 @@ int simulation(lua_State* L) {
   if (sc.t_end == 0 && sc.max_steps == 0)
     throw OptionError("needs 't_end' (the simulated time to reach) or 'max_steps'");
   sc.gravity = opt.vector("gravity", sc.dim).value_or(sc.gravity);
-  read_viscosity(opt, sc.viscosity);
+  read_effects(opt, sc);
   read_correction(opt, sc.correction);
   sc.contact = opt.choice<ContactMode>("contact", {{"compression-only", ContactMode::CompressionOnly},
                                                    {"continuum", ContactMode::Continuum}})
                    .value_or(sc.contact);
+  // The volume form suits neighbours of very different masses (formulation.md 3).
+  sc.volume_continuity = opt.choice<bool>("continuity", {{"mass", false}, {"volume", true}}).value_or(false);
   read_output(opt, sc.output);
   opt.finish();
 
@@ -130,13 +159,14 @@ int simulation(lua_State* L) {
 // path ("viscosity.alpha", "output.fields") and its ever shorter prefixes; else
 // the sph.simulation call.
 std::string site_for(const SimState& sim, std::string option, const std::string& message) {
-  for (const char* owner : {"material", "body"}) {
+  static const std::pair<const char*, const char*> owners[] = {
+      {"material", "materials."}, {"body", "bodies."}, {"plane", "planes."}};
+  for (const auto& [owner, list] : owners) {
     const std::string prefix = std::string(owner) + " '";
     if (message.rfind(prefix, 0) != 0) continue;
     const auto end = message.find('\'', prefix.size());
     if (end == std::string::npos) continue;
-    const std::string key = (std::string(owner) == "material" ? "materials." : "bodies.") +
-                            message.substr(prefix.size(), end - prefix.size());
+    const std::string key = list + message.substr(prefix.size(), end - prefix.size());
     if (auto it = sim.option_sites.find(key); it != sim.option_sites.end()) return it->second;
   }
   while (!option.empty()) {
@@ -313,6 +343,7 @@ void register_simulation(lua_State* L, int sph) {
   static const luaL_Reg sim_meta[] = {{"__tostring", guarded<"tostring", sim_tostring>}, {nullptr, nullptr}};
   static const luaL_Reg sim_methods[] = {
       {"body", guarded<"sim:body", sim_body>},
+      {"plane", guarded<"sim:plane", sim_plane>},
       {"on_step", guarded<"sim:on_step", sim_on_step>},
       {"run", guarded<"sim:run", sim_run>},
       {"series", guarded<"sim:series", sim_series>},

@@ -82,7 +82,7 @@ TEST_CASE("an option only the engine refuses points at the call that set it", "[
   CHECK_THAT(r.err, Contains("no_such_field"));
 }
 
-TEST_CASE("--dry-run prints the pipeline and writes nothing", "[cli]") {
+TEST_CASE("a dry run (--dry-run) prints the pipeline and writes nothing", "[cli]") {
   const fs::path out = test::scratch_dir("dry") / "out";
   const auto r = test::run_sphlua("tests/lua/decks/tiny.lua --dry-run" + out_option(out));
   CHECK(r.status == 0);
@@ -128,7 +128,7 @@ TEST_CASE("a Lua error inside a callback stops the run with file:line and a trac
   CHECK_THAT(j["error"].get<std::string>(), Contains("callback_error.lua:9"));
 }
 
-TEST_CASE("--version and bad command lines", "[cli]") {
+TEST_CASE("sphlua --version, and bad command lines", "[cli]") {
   auto r = test::run_sphlua("--version");
   CHECK(r.status == 0);
   CHECK_THAT(r.out, Contains("sphlua "));

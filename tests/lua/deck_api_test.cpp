@@ -150,7 +150,7 @@ TEST_CASE("on_step options are checked", "[hooks]") {
              Contains("unknown option 'evry' (did you mean 'every'?"));
 }
 
-TEST_CASE("--dry-run describes the scene and ends the deck at sim:run", "[run]") {
+TEST_CASE("a dry run describes the scene and ends the deck at sim:run", "[run]") {
   test::DeckOptions options;
   options.dry_run = true;
   const auto o = run_deck("tests/lua/decks/tiny.lua", options);
@@ -182,10 +182,15 @@ TEST_CASE("simulation options are checked", "[options]") {
   CHECK_THAT(sim("dim = 1, t_end = 1, hdx = 0"), Contains("option 'hdx' must be > 0, got 0"));
   CHECK_THAT(sim("dim = 1, t_end = 1, cfl = 1.2"), Contains("option 'cfl' must be in (0, 1], got 1.2"));
   CHECK_THAT(sim("dim = 1, t_end = 1, hxd = 1.2"), Contains("unknown option 'hxd' (did you mean 'hdx'?"));
-  CHECK_THAT(sim("dim = 1, t_end = 1, kernel = 'wendland'"), Contains("must be one of 'cubic-spline'"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, kernel = 'wendland'"),
+             Contains("must be one of 'cubic-spline', 'wendland-c2', got 'wendland'"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, correction = { kind = 'shaw-reid', form = 'exact' }"),
+             Contains("option 'correction.form' must be one of 'paper', 'shepard', 'conservative'"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, continuity = 'density'"),
+             Contains("option 'continuity' must be one of 'mass', 'volume', got 'density'"));
   CHECK_THAT(sim("dim = 1, t_end = 1, correction = 'shaw-reed'"), Contains("(did you mean 'shaw-reid'?)"));
   CHECK_THAT(sim("dim = 1, t_end = 1, correction = { lambda = 1 }"), Contains("missing required option 'correction.kind'"));
-  CHECK_THAT(sim("dim = 1, t_end = 1, viscosity = 1"), Contains("option 'viscosity' must be false or a table"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, viscosity = 1"), Contains("option 'viscosity' must be false, true or a table { alpha = 1, beta = 1, eta = 0.1 }, got number"));
   CHECK_THAT(sim("dim = 1, t_end = 1, viscosity = { eta = -1 }"), Contains("option 'viscosity.eta' must be > 0"));
   CHECK_THAT(sim("dim = 1, t_end = 1, output = { every = 1, feilds = {} }"),
              Contains("unknown option 'feilds' in 'output' (did you mean 'fields'?"));
@@ -197,9 +202,10 @@ TEST_CASE("simulation options are checked", "[options]") {
 
 TEST_CASE("valid option spellings are accepted", "[options]") {
   const auto o = run_text("good.lua", R"(
-local sim = sph.simulation{ dim = 2, name = "g", kernel = "cubic-spline", hdx = 1.2, cfl = 0.25, dt = 1e-8,
+local sim = sph.simulation{ dim = 2, name = "g", kernel = "wendland-c2", hdx = 1.2, cfl = 0.25, dt = 1e-8,
   t_end = 1e-6, max_steps = 3, gravity = { 0, -9.81 }, viscosity = { alpha = 0.5, beta = 0, eta = 0.05 },
-  correction = { kind = "shaw-reid", lambda = 0.5 }, contact = "continuum",
+  correction = { kind = "shaw-reid", lambda = 0.5, form = "conservative" }, contact = "continuum",
+  continuity = "volume",
   output = { every = 1e-7, fields = { "rho", "p" }, progress = false } }
 local sim2 = sph.simulation{ dim = 3, t_end = 1, viscosity = false, correction = "shaw-reid" }
 assert(sim.name == "g" and sim.dim == 2 and sim2.name == "good")
@@ -214,7 +220,26 @@ TEST_CASE("material options are checked per EOS and strength kind", "[options]")
   };
   CHECK_THAT(mat("eos = { kind = 'linear', K = -1 }"), Contains("mat.lua:1: sph.material: option 'eos.K' must be > 0"));
   CHECK_THAT(mat("eos = { kind = 'linear' }"), Contains("missing required option 'eos.K'"));
-  CHECK_THAT(mat("eos = { kind = 'ideal-gas' }"), Contains("option 'eos.kind' must be one of 'linear', 'mie-grueneisen'"));
+  CHECK_THAT(mat("eos = { kind = 'perfect-gas' }"),
+             Contains("option 'eos.kind' must be one of 'linear', 'mie-grueneisen', 'tait', 'ideal-gas', got 'perfect-gas'"));
+  CHECK_THAT(mat("eos = { kind = 'tait', c0 = 1500 }"), Contains("missing required option 'eos.gamma'"));
+  CHECK_THAT(mat("eos = { kind = 'tait', c0 = 1500, gamma = 0.5 }"), Contains("option 'eos.gamma' must be >= 1, got 0.5"));
+  CHECK_THAT(mat("eos = { kind = 'ideal-gas', gamma = 1 }"), Contains("option 'eos.gamma' must be > 1, got 1"));
+  CHECK_THAT(mat("eos = { kind = 'mie-grueneisen', C = 5000, S = 1.5, gamma = 2 }"),
+             Contains("option 'eos.gamma' applies to kinds 'tait', 'ideal-gas' only, this one is 'mie-grueneisen'"));
+  CHECK_THAT(mat("eos = { kind = 'ideal-gas', gamma = 1.4 }, strength = { kind = 'elastic', mu = 1 }"),
+             Contains("option 'strength' must be absent: an ideal gas has no strength"));
+  CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'johnson-cook', mu = 1, A = 1, B = 1 }"),
+             Contains("missing required option 'strength.n'"));
+  CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'johnson-cook', mu = 1, A = 1, B = 1, n = 0.3, cv = 400 }"),
+             Contains("missing required option 'strength.T_melt' (thermal softening is on: cv > 0)"));
+  CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'johnson-cook', mu = 1, A = 1, B = 1, n = 0.3, "
+                 "cv = 400, T_melt = 200 }"),
+             Contains("option 'strength.T_melt' must exceed T_room (293), got 200"));
+  CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'von-mises', mu = 1, yield = 1, hardening = -1 }"),
+             Contains("option 'strength.hardening' must be >= 0"));
+  CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'elastic', mu = 1, A = 1 }"),
+             Contains("option 'strength.A' applies to kind 'johnson-cook' only, this one is 'elastic'"));
   CHECK_THAT(mat("eos = { kind = 'mie-grueneisen', C = 5000, S = 1.5, Gamma = 2, tension = 'square' }"),
              Contains("option 'eos.tension' must be one of 'linear', 'cubic'"));
   CHECK_THAT(mat("eos = { kind = 'mie-grueneisen', C = 5000, S = 1.5, Gamma = 2, K = 1 }"),
@@ -224,7 +249,7 @@ TEST_CASE("material options are checked per EOS and strength kind", "[options]")
   CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'von-mises', mu = 2 }"),
              Contains("missing required option 'strength.yield'"));
   CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'elastic', mu = 2, yield = 1 }"),
-             Contains("option 'strength.yield' applies to kind 'von-mises' only"));
+             Contains("option 'strength.yield' applies to kind 'von-mises' only, this one is 'elastic'"));
   CHECK_THAT(mat("eos = 'linear'"), Contains("option 'eos' must be a table, got string"));
   CHECK_THAT(mat(""), Contains("missing required option 'eos'"));
   CHECK_THAT(failure(run_text("dup.lua", "local eos = { kind = 'linear', K = 1 }\n"
@@ -234,8 +259,15 @@ TEST_CASE("material options are checked per EOS and strength kind", "[options]")
   const auto ok = run_text("mat_ok.lua", R"(
 local m = sph.material{ name = "steel", rho0 = 7850,
   eos = { kind = "mie-grueneisen", C = 4570, S = 1.49, Gamma = 1.93, tension = "cubic" },
-  strength = { kind = "von-mises", mu = 81.8e9, yield = 350e6 } }
+  strength = { kind = "von-mises", mu = 81.8e9, yield = 350e6, hardening = 1e9 } }
 assert(m.name == "steel" and m.rho0 == 7850 and tostring(m) == "material 'steel'")
+sph.material{ name = "water", rho0 = 1000, eos = { kind = "tait", c0 = 1480, gamma = 7 } }
+sph.material{ name = "air", rho0 = 1.2, eos = { kind = "ideal-gas", gamma = 1.4 } }
+sph.material{ name = "cu", rho0 = 8960, eos = { kind = "mie-grueneisen", C = 3940, S = 1.49, Gamma = 2.0 },
+  strength = { kind = "johnson-cook", mu = 46e9, A = 90e6, B = 292e6, n = 0.31, C = 0.025, epsdot0 = 1,
+               m = 1.09, T_room = 293, T_melt = 1356, cv = 383 } }
+sph.material{ name = "cu_cold", rho0 = 8960, eos = { kind = "linear", K = 140e9 },
+  strength = { kind = "johnson-cook", mu = 46e9, A = 90e6, B = 292e6, n = 0.31 } }
 )");
   INFO(ok.message);
   CHECK(ok.ok);
@@ -342,4 +374,54 @@ TEST_CASE("unknown sph functions get a suggestion; Lua errors keep Lua's message
   CHECK_THAT(msg, Contains("rt.lua:2: attempt to index a nil value"));
   CHECK_THAT(msg, Contains("stack traceback"));
   CHECK_THAT(failure(run_text("syntax.lua", "local = 1\n"), ErrorKind::Syntax), Contains("syntax.lua:1:"));
+}
+
+TEST_CASE("optional effects switch on by true or a settings table", "[options]") {
+  const auto sim = [](const std::string& options) {
+    return failure(run_text("fx.lua", "\nsph.simulation{ dim = 2, t_end = 1, " + options + " }\n"));
+  };
+  CHECK_THAT(sim("xsph = { eps = 2 }"), Contains("fx.lua:2: sph.simulation: option 'xsph.eps' must be in [0, 1], got 2"));
+  CHECK_THAT(sim("xsph = 'on'"), Contains("option 'xsph' must be false, true or a table { eps = 0.5 }, got string"));
+  CHECK_THAT(sim("artificial_stress = { esp = 0.3 }"),
+             Contains("unknown option 'esp' in 'artificial_stress' (did you mean 'eps'? known: eps, n)"));
+  CHECK_THAT(sim("artificial_stress = { n = 0 }"), Contains("option 'artificial_stress.n' must be > 0"));
+  const auto ok = run_text("fx_ok.lua", R"(
+sph.simulation{ dim = 2, t_end = 1, xsph = true, artificial_stress = { eps = 0.2, n = 4 }, viscosity = true }
+sph.simulation{ dim = 2, t_end = 1, xsph = { eps = 0.3 }, artificial_stress = false }
+)");
+  INFO(ok.message);
+  CHECK(ok.ok);
+}
+
+TEST_CASE("engine refusals are reported at the call that set the option", "[run]") {
+  // Artificial stress needs strength: the engine refuses it, at the sph.simulation line.
+  const auto msg = failure(run_text("art.lua", R"(local al = sph.material{ name = "al", rho0 = 2700, eos = { kind = "linear", K = 70e9 } }
+local sim = sph.simulation{ dim = 1, max_steps = 1,
+  artificial_stress = true }
+sim:body{ name = "bar", material = al, shape = sph.segment{ from = 0, to = 0.01 }, dx = 0.001 }
+sim:run()
+)"));
+  CHECK_THAT(msg, Contains("art.lua:2: option 'artificial_stress':"));
+}
+
+TEST_CASE("planes are checked and reach the engine", "[geometry]") {
+  const std::string head = R"(local al = sph.material{ name = "al", rho0 = 2700, eos = { kind = "linear", K = 70e9 } }
+local sim = sph.simulation{ dim = 2, max_steps = 1 }
+)";
+  const auto plane = [&](const std::string& code) { return failure(run_text("plane.lua", head + code + "\n")); };
+  CHECK_THAT(plane("sim:plane{ name = 'floor', point = { 0, 0 }, normal = { 0, 0 } }"),
+             Contains("plane.lua:3: sim:plane: option 'normal' must not be the zero vector"));
+  CHECK_THAT(plane("sim:plane{ name = 'floor', point = { 0, 0 }, normal = { 0, 1, 0 } }"),
+             Contains("option 'normal' must be an array of 1 to 2 numbers, got 3 values"));
+  CHECK_THAT(plane("sim:plane{ name = 'floor', point = { 0, 0 }, normal = { 0, 1 }, kind = 'sticky' }"),
+             Contains("option 'kind' must be one of 'free-slip', 'no-slip', got 'sticky'"));
+  CHECK_THAT(plane("sim:plane{ name = 'floor', normal = { 0, 1 } }"), Contains("missing required option 'point'"));
+  const auto ok = run_text("plane_ok.lua", head + R"(
+sim:plane{ name = "floor", point = { 0, 0 }, normal = { 0, 1 }, kind = "no-slip" }
+sim:plane{ name = "left", point = { 0 }, normal = { 1 } }
+sim:body{ name = "block", material = al, shape = sph.rectangle{ min = { 0, 0 }, max = { 0.01, 0.01 } }, dx = 0.001 }
+sim:run()
+)");
+  INFO(ok.message);
+  CHECK(ok.ok);
 }
