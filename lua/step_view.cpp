@@ -147,6 +147,16 @@ int contact_force(lua_State* L) {
   return 1;
 }
 
+// s:detached(body [, link]): particles outside the body's largest cluster
+int detached(lua_State* L) {
+  StepView& v = view_of(L);
+  const int body = body_arg(L, 2, sim_of(L), "argument #1 (body)", false);
+  const double link = lua_isnoneornil(L, 3) ? 2.0 : to_number(L, 3, "argument #2 (link, in lattice spacings)");
+  if (!(link > 0)) throw OptionError("argument #2 (link) must be > 0");
+  lua_pushinteger(L, static_cast<lua_Integer>(v.detached_particles(body, link)));
+  return 1;
+}
+
 int count(lua_State* L) {
   lua_pushinteger(L, static_cast<lua_Integer>(view_of(L).particle_count(optional_body(L))));
   return 1;
@@ -208,6 +218,7 @@ void register_step_view(lua_State* L) {
       {"mean", guarded<"s:mean", reduce<Reduce::Mean>>},
       {"values", guarded<"s:values", values>},
       {"count", guarded<"s:count", count>},
+      {"detached", guarded<"s:detached", detached>},
       {"record", guarded<"s:record", record>},
       {"stop", guarded<"s:stop", stop>},
       {nullptr, nullptr}};

@@ -42,3 +42,29 @@ add_test(NAME "deck: misspelt option names the option and the line"
   COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/errors/misspelt_option.lua --out ${ROUT}/err)
 set_tests_properties("deck: misspelt option names the option and the line" PROPERTIES
   WILL_FAIL FALSE PASS_REGULAR_EXPRESSION "misspelt_option.lua:[0-9]+:.*alpah")
+
+# P2, coarse (dx = 4 mm, 1.2 periods): the plate swings with the first-mode
+# amplitude v_tip / omega = 0.1154 m and a period within 15 % of 0.2541 s
+# (measured +12 % here, +8.7 % at dx = 2 mm; a plate whose tensile fibres fail
+# hinges at the root and never swings back, so no period is measured at all).
+set(PLATE ${PROJECT_SOURCE_DIR}/decks/plate.lua)
+add_test(NAME "deck: plate (coarse) swings with the thin-plate period"
+  COMMAND sphlua ${PLATE} dx=0.004 periods=1.2 snapshots=2 --out ${ROUT}/plate)
+set_tests_properties("deck: plate (coarse) swings with the thin-plate period" PROPERTIES FIXTURES_SETUP plate)
+add_test(NAME "deck: plate period and amplitude"
+  COMMAND ${SPHLUA_CHECK} P=${ROUT}/plate/summary.json
+    "P.periods_measured >= 1" "abs(P.period_err) < 0.15" "abs(P.amplitude_first_m / 0.1154 - 1) < 0.05")
+set_tests_properties("deck: plate period and amplitude" PROPERTIES FIXTURES_REQUIRED plate)
+
+# P3, coarse (dx = 1 mm): with artificial stress the rings stay whole through
+# the impact and rebound; without it the same check must see them break up.
+set(RINGS ${PROJECT_SOURCE_DIR}/decks/rings.lua)
+add_test(NAME "deck: rings with artificial stress" COMMAND sphlua ${RINGS} dx=0.001 t_end=2.5e-4 snapshots=2 --out ${ROUT}/rings_as)
+add_test(NAME "deck: rings without artificial stress" COMMAND sphlua ${RINGS} dx=0.001 t_end=2.5e-4 snapshots=2 artificial_stress=0 --out ${ROUT}/rings_noas)
+set_tests_properties("deck: rings with artificial stress" PROPERTIES FIXTURES_SETUP rings_as)
+set_tests_properties("deck: rings without artificial stress" PROPERTIES FIXTURES_SETUP rings_noas)
+add_test(NAME "deck: rings stay whole only with artificial stress"
+  COMMAND ${SPHLUA_CHECK} AS=${ROUT}/rings_as/summary.json NO=${ROUT}/rings_noas/summary.json
+    "AS.stable == 1" "AS.max_detached_particles == 0" "NO.stable == 0" "NO.max_detached_particles > 100"
+    "abs(AS.ke_initial / 124.5 - 1) < 0.01")
+set_tests_properties("deck: rings stay whole only with artificial stress" PROPERTIES FIXTURES_REQUIRED "rings_as;rings_noas")

@@ -1,0 +1,78 @@
+-- P4 (benchmarks.md): Taylor bar in 2-D plane strain, the paper's second
+-- problem (Libersky et al. 1993 parameters, as in PySPH's taylor_bar.py, with
+-- S = 1.8 where PySPH's script writes 1800). A steel bar hits a rigid
+-- frictionless wall at 200 m/s, mushrooms and comes to rest.
+--
+--   sphlua decks/taylor2d.lua                   AV + correction
+--   sphlua decks/taylor2d.lua correction=off v0=221
+--   sphlua decks/taylor2d.lua dx=0.00019 --progress
+--
+-- The wall is a mirror plane at y = 0 (a frictionless rigid wall is a
+-- symmetry plane); the bar's first row sits half a spacing above it.
+
+local p = sph.params{
+  W = 0.0076, L = 0.0254, dx = 0.000384848,
+  v0 = 200.0,
+  rho0 = 7850.0, mu = 80e9, yield = 0.6e9,
+  C = 3630.0, S = 1.8, Gamma = 1.81,
+  hdx = 1.3, kernel = "cubic-spline",
+  av = true, alpha = 1.0, beta = 1.0,
+  correction = "shaw-reid", lambda = 1.0, form = "paper",
+  xsph = 0.0,
+  cfl = 0.3,
+  t_end = 8e-5,
+  snapshots = 20,
+}
+
+local sim = sph.simulation{
+  dim = 2, name = "taylor2d",
+  kernel = p.kernel, hdx = p.hdx, cfl = p.cfl,
+  t_end = p.t_end,
+  viscosity = p.av and { alpha = p.alpha, beta = p.beta } or false,
+  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },
+  xsph = p.xsph > 0 and { eps = p.xsph } or false,
+  output = { every = p.t_end / p.snapshots },
+}
+
+local steel = sph.material{ name = "steel", rho0 = p.rho0,
+  eos = { kind = "mie-grueneisen", C = p.C, S = p.S, Gamma = p.Gamma },
+  strength = { kind = "von-mises", mu = p.mu, yield = p.yield } }
+
+local dx = p.dx
+-- PySPH's lattice: numpy.arange(-W/2, W/2 + dx, dx) across the bar (21
+-- points at the default dx, so the bar is 21 dx wide in particles) and
+-- arange(4 dx, L + 4 dx, dx) along it
+local nx = math.ceil((p.W + dx) / dx - 1e-9)
+local ny = math.ceil(p.L / dx - 1e-9)
+local bar = sim:body{ name = "bar", material = steel, dx = dx,
+  shape = sph.rectangle{ min = { -p.W / 2 - dx / 2, 0 }, max = { -p.W / 2 + (nx - 0.5) * dx, ny * dx } },
+  velocity = { 0, -p.v0 } }
+sim:plane{ name = "wall", point = { 0, 0 }, normal = { 0, 1 }, kind = "free-slip" }
+
+local ke0
+sim:on_step{ every = 20, function(s)
+  local ke = s:kinetic_energy()
+  ke0 = ke0 or ke
+  s:record("ke_fraction", ke / ke0)
+  s:record("length", s:max("y") - s:min("y") + dx)
+end }
+
+sim:run()
+
+local final = sim:state()
+local ymin = final:min("y")
+local length = final:max("y") - ymin + dx
+-- the face: the particles of the first two rows
+local xs, ys = final:values("x"), final:values("y")
+local lo, hi = math.huge, -math.huge
+for i = 1, #xs do
+  if ys[i] < ymin + 1.5 * dx then lo, hi = math.min(lo, xs[i]), math.max(hi, xs[i]) end
+end
+local face = hi - lo + dx
+local _, kef = sim:series("ke_fraction")
+sim:report("final_length", length / (ny * dx))
+sim:report("final_length_mm", length * 1e3)
+sim:report("face_width", face / (nx * dx))
+sim:report("face_width_mm", face * 1e3)
+sim:report("ke_fraction_final", kef[#kef])
+sim:report("max_eps_p", final:max("eps_p"))
