@@ -19,6 +19,9 @@ local p = sph.params{
   beta = 1.0,
   correction = "shaw-reid",  -- "shaw-reid" or "off"
   lambda = 1.0,          -- strength of the correction
+  form = "paper",        -- "paper", "shepard" or "conservative"
+  switch = "none",       -- AV switch: "none" or "morris-monaghan" (alpha is then the maximum)
+  alpha_min = 0.1,
   hdx = 1.3,
   cfl = 0.3,
   t_end_factor = 1.5,    -- end time in units of the contact time 2L/c0 (1.5: 3L/c0)
@@ -37,8 +40,8 @@ local sim = sph.simulation{
   hdx = p.hdx,
   cfl = p.cfl,
   t_end = t_end,
-  viscosity = p.av and { alpha = p.alpha, beta = p.beta } or false,
-  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda },
+  viscosity = p.av and { alpha = p.alpha, beta = p.beta, switch = p.switch, alpha_min = p.alpha_min } or false,
+  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },
   contact = "compression-only",
   output = { every = t_end / p.snapshots },
 }

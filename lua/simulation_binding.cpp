@@ -58,6 +58,11 @@ void read_effects(OptionReader& opt, SceneSpec& sc) {
     sc.viscosity.alpha = t.number("alpha", sc.viscosity.alpha, Range::non_negative());
     sc.viscosity.beta = t.number("beta", sc.viscosity.beta, Range::non_negative());
     sc.viscosity.eta = t.number("eta", sc.viscosity.eta, Range::positive());
+    sc.viscosity.av_switch = t.choice<AvSwitch>("switch", {{"none", AvSwitch::None},
+                                                           {"morris-monaghan", AvSwitch::MorrisMonaghan}})
+                                 .value_or(AvSwitch::None);
+    sc.viscosity.alpha_min = t.number("alpha_min", sc.viscosity.alpha_min, Range::non_negative());
+    sc.viscosity.decay = t.number("decay", sc.viscosity.decay, Range::positive());
   });
   read_switch(opt, "artificial_stress", sc.artificial_stress.enabled, "{ eps = 0.3, n = 4 }", [&](OptionReader& t) {
     sc.artificial_stress.eps = t.number("eps", sc.artificial_stress.eps, Range::non_negative());

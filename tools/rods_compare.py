@@ -17,6 +17,9 @@ VARIANTS = [
     ("AV off", ["av=false"]),
     ("AV (alpha = beta = 1)", ["correction=off"]),
     ("AV + Shaw-Reid correction", ["correction=shaw-reid"]),
+    ("AV + correction, Shepard form", ["correction=shaw-reid", "form=shepard"]),
+    ("AV + correction, conservative form", ["correction=shaw-reid", "form=conservative"]),
+    ("AV with Morris-Monaghan switch", ["correction=off", "switch=morris-monaghan"]),
 ]
 
 
@@ -50,11 +53,12 @@ def main():
         rows.append((label, " ".join(extra + a.params), s, t, ke))
 
     m = lambda s, k: s["metrics"][k]
-    lines = ["| option | ke_recovery | contact_time_err | rebound_velocity_err | peak_stress_err | steps | wall time [s] | command |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = ["| option | ke_recovery | contact_time_err | rebound_velocity_err | peak_stress_err | energy_drift_max | steps | wall time [s] | command |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for label, args, s, _, _ in rows:
         lines.append(f"| {label} | {m(s, 'ke_recovery'):.4f} | {m(s, 'contact_time_err'):+.4f} | "
-                     f"{m(s, 'rebound_velocity_err'):.4f} | {m(s, 'peak_stress_err'):+.4f} | {s['steps']} | "
+                     f"{m(s, 'rebound_velocity_err'):.4f} | {m(s, 'peak_stress_err'):+.4f} | "
+                     f"{m(s, 'energy_drift_max'):.1e} | {s['steps']} | "
                      f"{s['wall_time_s']:.3f} | `sphlua {a.deck} {args}` |")
     table = "\n".join(lines) + "\n"
     with open(os.path.join(a.out, "table.md"), "w") as f:

@@ -15,6 +15,7 @@
 #include "kernels/wendland_c2.hpp"
 #include "neighbors/neighbour_pass.hpp"
 #include "physics/artificial_stress.hpp"
+#include "physics/av_switch_pass.hpp"
 #include "physics/body_force_pass.hpp"
 #include "physics/constitutive_pass.hpp"
 #include "physics/continuity_pass.hpp"
@@ -80,6 +81,7 @@ void Engine<D>::build_particles() {
   fs.correction = fs.viscosity && scene_.correction.kind != CorrectionKind::Off;
   fs.artificial_stress = scene_.artificial_stress.enabled;
   fs.xsph = scene_.xsph.enabled;
+  fs.av_switch = fs.viscosity && scene_.viscosity.av_switch == AvSwitch::MorrisMonaghan;
   if (fs.artificial_stress && !fs.strength)
     throw SceneError("artificial_stress", "artificial stress acts on the stress tensor: it needs a material with strength");
   P_.allocate(n, fs);
@@ -100,6 +102,7 @@ void Engine<D>::build_particles() {
       P_.body[k] = static_cast<int>(b);
       P_.material[k] = body.material;
       P_.fixed[k] = body.fixed ? 1 : 0;
+      if (fs.av_switch) P_.alpha_av[k] = scene_.viscosity.alpha;
     }
     body_begin_.push_back(k);
   }
@@ -170,10 +173,12 @@ void Engine<D>::build_pipeline_with() {
   const ViscosityParams vp{scene_.viscosity.alpha, scene_.viscosity.beta, scene_.viscosity.eta};
   if (art) pipe_.add(std::make_unique<ArtificialStressPass<D>>(scene_.artificial_stress.eps));
   if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::State));
-  pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool M>() -> PassPtr {
-    if constexpr ((R && !S) || (C && !M)) return nullptr;
-    else return std::make_unique<MomentumPass<D, A, S, R, C, M>>(vp, asw);
-  }, av, strength, art, contact, multibody));
+  const bool sw = P_.fields.av_switch;
+  if (sw) pipe_.add(std::make_unique<AvSwitchPass<D>>(scene_.viscosity.alpha_min, scene_.viscosity.alpha, scene_.viscosity.decay));
+  pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool M, bool W>() -> PassPtr {
+    if constexpr ((R && !S) || (C && !M) || (W && !A)) return nullptr;
+    else return std::make_unique<MomentumPass<D, A, S, R, C, M, W>>(vp, asw);
+  }, av, strength, art, contact, multibody, sw));
 
   Vec g;
   for (int d = 0; d < D; ++d) g[d] = scene_.gravity[d];
@@ -240,9 +245,13 @@ std::string Engine<D>::describe() const {
     o << "\n";
   }
   o << "viscosity: ";
-  if (scene_.viscosity.enabled)
+  if (scene_.viscosity.enabled) {
     o << "Monaghan, alpha " << scene_.viscosity.alpha << ", beta " << scene_.viscosity.beta << ", eta "
-      << scene_.viscosity.eta << "\n";
+      << scene_.viscosity.eta;
+    if (P_.fields.av_switch)
+      o << ", Morris-Monaghan switch (alpha_min " << scene_.viscosity.alpha_min << ", decay " << scene_.viscosity.decay << ")";
+    o << "\n";
+  }
   else o << "off\n";
   o << "correction: ";
   if (!P_.fields.correction) o << "off\n";

@@ -55,11 +55,19 @@ struct MaterialSpec {
 
 enum class KernelKind { CubicSpline, WendlandC2 };
 
+// Time-dependent AV switch (Morris & Monaghan 1997): each particle carries
+// its own alpha_i, driven up by compression and decaying to alpha_min
+// elsewhere, over tau = h / (decay c).
+enum class AvSwitch { None, MorrisMonaghan };
+
 struct ViscositySpec {
   bool enabled = true;
-  double alpha = 1.0;
-  double beta = 1.0;
+  double alpha = 1.0;   // with the switch: alpha_max
+  double beta = 1.0;    // with the switch: scaled by alpha_i / alpha_max
   double eta = 0.1;  // eta^2 h^2 regularises mu_ij; formulation.md 5
+  AvSwitch av_switch = AvSwitch::None;
+  double alpha_min = 0.1;
+  double decay = 0.2;
 };
 
 enum class CorrectionKind { Off, ShawReid };

@@ -59,6 +59,11 @@ void validate(const SceneSpec& s) {
     require(s.viscosity.alpha >= 0, "viscosity.alpha", "alpha must be >= 0");
     require(s.viscosity.beta >= 0, "viscosity.beta", "beta must be >= 0");
     require(s.viscosity.eta > 0, "viscosity.eta", "eta must be > 0");
+    if (s.viscosity.av_switch == AvSwitch::MorrisMonaghan) {
+      require(s.viscosity.alpha_min >= 0 && s.viscosity.alpha_min <= s.viscosity.alpha, "viscosity.alpha_min",
+              "the switch needs 0 <= alpha_min <= alpha (alpha is its maximum)");
+      require(s.viscosity.decay > 0, "viscosity.decay", "the switch's decay must be > 0");
+    }
   }
   require(std::isfinite(s.correction.lambda) && s.correction.lambda >= 0, "correction.lambda",
           "lambda must be >= 0");

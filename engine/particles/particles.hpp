@@ -16,6 +16,7 @@ struct FieldSet {
   bool correction = false;  // smoothed AV fields
   bool artificial_stress = false;  // R
   bool xsph = false;        // v_xsph
+  bool av_switch = false;   // alpha_av
 };
 
 template <int D>
@@ -41,6 +42,7 @@ struct Particles {
   std::vector<Vec> a_av;
   std::vector<Real> de_av;
   std::vector<Real> mu_max;        // max_j |mu_ij|, for the AV time-step limit
+  std::vector<Real> alpha_av;      // per-particle AV alpha (Morris-Monaghan switch)
   // correction
   std::vector<Vec> a_av_smooth;
   std::vector<Real> de_av_smooth;
@@ -73,6 +75,7 @@ struct Particles {
     if (fields.correction) { a_av_smooth.resize(n, Vec::Zero()); de_av_smooth.resize(n, 0.0); }
     if (fields.artificial_stress) R.resize(n, Mat::Zero());
     if (fields.xsph) v_xsph.resize(n, Vec::Zero());
+    if (fields.av_switch) alpha_av.resize(n, 0.0);
   }
 
   void allocate(std::size_t n, FieldSet f) {
@@ -86,6 +89,7 @@ struct Particles {
     if (f.correction) { a_av_smooth.assign(n, Vec::Zero()); de_av_smooth.assign(n, 0.0); }
     if (f.artificial_stress) R.assign(n, Mat::Zero());
     if (f.xsph) v_xsph.assign(n, Vec::Zero());
+    if (f.av_switch) alpha_av.assign(n, 0.0);
   }
 
   std::vector<std::string> allocated() const {
@@ -96,6 +100,7 @@ struct Particles {
     if (fields.correction) out.insert(out.end(), {"a_av_smooth", "de_av_smooth"});
     if (fields.artificial_stress) out.push_back("R");
     if (fields.xsph) out.push_back("v_xsph");
+    if (fields.av_switch) out.push_back("alpha_av");
     return out;
   }
 };

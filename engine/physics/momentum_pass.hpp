@@ -45,7 +45,7 @@ struct ArtificialStressWeight {
   }
 };
 
-template <int D, bool AV, bool Strength, bool ArtStress, bool Contact, bool MultiBody>
+template <int D, bool AV, bool Strength, bool ArtStress, bool Contact, bool MultiBody, bool Switch = false>
 class MomentumPass final : public Pass<D> {
  public:
   MomentumPass(ViscosityParams av, ArtificialStressWeight<D> asw) : av_(av), asw_(asw) {}
@@ -55,7 +55,8 @@ class MomentumPass final : public Pass<D> {
     std::string t = Strength ? "momentum (pressure + deviatoric stress)" : "momentum (pressure)";
     t += Strength ? ", work of pressure and deviatoric stress" : ", pressure work";
     if (ArtStress) t += ", artificial stress (R_i + R_j) f_ij^n";
-    if (AV) t += ", Monaghan AV (a_av, de_av kept separately)";
+    if (AV) t += Switch ? ", Monaghan AV with per-particle alpha (Morris-Monaghan switch; a_av, de_av kept separately)"
+                        : ", Monaghan AV (a_av, de_av kept separately)";
     if (MultiBody) t += ", inter-body force";
     return t;
   }
@@ -98,7 +99,12 @@ class MomentumPass final : public Pass<D> {
           const Real mu = hij * vx / (pr.xij.squaredNorm() + eta2 * hij * hij);
           const Real cbar = 0.5 * (P.c[i] + P.c[j]);
           const Real rhobar = 0.5 * (P.rho[i] + P.rho[j]);
-          const Real Pi = (-av_.alpha * cbar * mu + av_.beta * mu * mu) / rhobar;
+          Real alpha = av_.alpha, beta = av_.beta;
+          if constexpr (Switch) {
+            alpha = 0.5 * (P.alpha_av[i] + P.alpha_av[j]);
+            beta = av_.beta * alpha / av_.alpha;
+          }
+          const Real Pi = (-alpha * cbar * mu + beta * mu * mu) / rhobar;
           const Vec fa = -Pi * g;
           P.a_av[i] += P.m[j] * fa;
           P.a_av[j] -= P.m[i] * fa;
