@@ -81,10 +81,16 @@ TEMPLATE_TEST_CASE_SIG("kernel: SPH partition of unity and gradient consistency 
     INFO("grad sum component " << a << " = " << gsum[a] << " (scale " << gscale << ")");
     CHECK(std::abs(gsum[a]) <= 1e-10 * gscale);
   }
+  // Gradient consistency within 2 %, except in 1-D where the lattice sum at
+  // h = 1.3 dx is 2.24 % off by itself: M = (4/3) / 1.3^2 * (1 * 0.97633 +
+  // 2 * 0.15976) = 1.02237, with -f'(q) = 3q - 2.25q^2 at q = 1/1.3 and
+  // 0.75 (2 - q)^2 at q = 2/1.3 (a property of the kernel, not an error).
+  const double tol = D == 1 ? 0.025 : 0.02;
   for (int a = 0; a < D; ++a)
     for (int b = 0; b < D; ++b) {
       INFO("M[" << a << "][" << b << "] = " << M[a][b]);
-      CHECK(std::abs(M[a][b] - (a == b ? 1.0 : 0.0)) < 0.02);
+      if (a == b) CHECK(std::abs(M[a][b] - 1.0) < tol);
+      else CHECK(std::abs(M[a][b]) < 1e-12);  // off-diagonal: zero by the lattice's symmetry
     }
 }
 

@@ -23,13 +23,15 @@ struct Ref {
   double W, F;
 };
 
-// Brute force: every i < j with r_ij < 2 h_ij, h_ij = (h_i + h_j)/2.
+// Brute force: every i < j with r_ij < 2 h_ij, h_ij = (h_i + h_j)/2, and
+// i < owned (entries from `owned` on are ghosts: no ghost-ghost pairs).
 template <int D>
-std::map<std::pair<int, int>, Ref> brute_force(const std::vector<Vec<D>>& x, const std::vector<double>& h) {
+std::map<std::pair<int, int>, Ref> brute_force(const std::vector<Vec<D>>& x, const std::vector<double>& h,
+                                               std::size_t owned) {
   using K = CubicSpline<D>;
   std::map<std::pair<int, int>, Ref> out;
   const int n = static_cast<int>(x.size());
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < static_cast<int>(owned); ++i)
     for (int j = i + 1; j < n; ++j) {
       const double r = (x[i] - x[j]).norm();
       const double hij = 0.5 * (h[i] + h[j]);
@@ -40,11 +42,11 @@ std::map<std::pair<int, int>, Ref> brute_force(const std::vector<Vec<D>>& x, con
 }
 
 template <int D>
-void compare(const std::vector<Vec<D>>& x, const std::vector<double>& h) {
+void compare(const std::vector<Vec<D>>& x, const std::vector<double>& h, std::size_t owned) {
   PairList<D> list;
-  list.template build<CubicSpline<D>>(x, h);
-  const auto ref = brute_force<D>(x, h);
-  INFO("D = " << D << ", N = " << x.size() << ": " << list.pairs.size() << " pairs from the cell list, "
+  list.template build<CubicSpline<D>>(x, h, owned);
+  const auto ref = brute_force<D>(x, h, owned);
+  INFO("D = " << D << ", N = " << x.size() << " (" << owned << " owned): " << list.pairs.size() << " pairs from the cell list, "
        << ref.size() << " by brute force");
   REQUIRE(!ref.empty());
   CHECK(list.pairs.size() == ref.size());
@@ -97,7 +99,9 @@ TEMPLATE_TEST_CASE_SIG("pairs: cell list equals brute force on random points wit
   Vec<D> corner = Vec<D>::Zero(), far = Vec<D>::Ones();
   x.push_back(corner); h.push_back(hlo);
   x.push_back(far); h.push_back(3 * hlo);
-  compare<D>(x, h);
+  compare<D>(x, h, x.size());
+  // the last third as ghosts: the pairs among them go, the rest stay
+  compare<D>(x, h, 2 * x.size() / 3);
 }
 
 TEMPLATE_TEST_CASE_SIG("pairs: a far outlier (sparse cell path) changes nothing", "[pairs]", ((int D), D), 1, 2, 3) {
@@ -117,10 +121,10 @@ TEMPLATE_TEST_CASE_SIG("pairs: a far outlier (sparse cell path) changes nothing"
   o[0] += 1.2 * hlo; x.push_back(o); h.push_back(2 * hlo);
   const double cells_x = 1e4 / (2 * 2 * hlo);
   REQUIRE(std::pow(cells_x, D) > 8.0 * x.size() + 1024);
-  compare<D>(x, h);
+  compare<D>(x, h, x.size());
   // the far pairs exist
   PairList<D> list;
-  list.template build<CubicSpline<D>>(x, h);
+  list.template build<CubicSpline<D>>(x, h, x.size());
   int far_pairs = 0;
   for (const auto& p : list.pairs) if (p.i >= n && p.j >= n) ++far_pairs;
   CHECK(far_pairs == 3);
