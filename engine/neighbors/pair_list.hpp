@@ -4,6 +4,8 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <stdexcept>
 #include <unordered_map>
 #include <vector>
 
@@ -42,9 +44,25 @@ class PairList {
     for (const auto& p : x) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
 
     std::array<long, 3> ncell{1, 1, 1};
-    for (int d = 0; d < D; ++d) ncell[d] = static_cast<long>((hi[d] - lo[d]) / cell) + 1;
+    double total_cells = 1.0;  // in floating point: a far outlier makes the product overflow a long
+    for (int d = 0; d < D; ++d) {
+      const double span = (hi[d] - lo[d]) / cell;
+      if (!(span < 1e15))
+        throw std::runtime_error("neighbour search: particles spread over more than 1e15 cells; a particle has run away");
+      ncell[d] = static_cast<long>(span) + 1;
+      total_cells *= static_cast<double>(ncell[d]);
+    }
     auto coord = [&](const Vec& p, int d) { return static_cast<long>((p[d] - lo[d]) / cell); };
-    auto key_of = [&](long cx, long cy, long cz) { return (cz * ncell[1] + cy) * ncell[0] + cx; };
+    const bool dense = total_cells <= static_cast<double>(8 * n + 1024);
+    // Dense grids use the linear cell index; sparse ones a hash of the cell
+    // coordinates (collisions only merge cells, which the distance test sorts out).
+    auto key_of = [&](long cx, long cy, long cz) -> long {
+      if (dense) return (cz * ncell[1] + cy) * ncell[0] + cx;
+      std::uint64_t k = static_cast<std::uint64_t>(cx) * 0x9E3779B97F4A7C15ull;
+      k ^= static_cast<std::uint64_t>(cy) * 0xC2B2AE3D27D4EB4Full + (k << 6) + (k >> 2);
+      k ^= static_cast<std::uint64_t>(cz) * 0x165667B19E3779F9ull + (k << 6) + (k >> 2);
+      return static_cast<long>(k >> 1);
+    };
 
     // Particles sorted by cell key; cells located through a start table when
     // the grid is small, a hash map when the bounding box is mostly empty.
@@ -59,8 +77,7 @@ class PairList {
     std::sort(order_.begin(), order_.end(), [&](int a, int b) {
       return key_[a] != key_[b] ? key_[a] < key_[b] : a < b;
     });
-    const long total = ncell[0] * ncell[1] * ncell[2];
-    const bool dense = total <= static_cast<long>(8 * n + 1024);
+    const long total = dense ? ncell[0] * ncell[1] * ncell[2] : 0;
     sparse_.clear();
     if (dense) { start_.assign(total, 0); end_.assign(total, 0); }
     for (std::size_t s = 0; s < n;) {
@@ -76,6 +93,8 @@ class PairList {
     for (std::size_t i = 0; i < owned; ++i) {
       long c3[3] = {0, 0, 0};
       for (int d = 0; d < D; ++d) c3[d] = coord(x[i], d);
+      long seen[27];
+      int nseen = 0;
       for (int dz = -rz; dz <= rz; ++dz)
         for (int dy = -ry; dy <= ry; ++dy)
           for (int dxo = -1; dxo <= 1; ++dxo) {
@@ -86,6 +105,9 @@ class PairList {
             if (dense) {
               b = start_[k]; e = end_[k];
             } else {
+              // two neighbour cells hashing alike must not be visited twice
+              if (std::find(seen, seen + nseen, k) != seen + nseen) continue;
+              seen[nseen++] = k;
               auto it = sparse_.find(k);
               if (it == sparse_.end()) continue;
               b = it->second.first; e = it->second.second;

@@ -129,3 +129,20 @@ TEMPLATE_TEST_CASE_SIG("pairs: a far outlier (sparse cell path) changes nothing"
   for (const auto& p : list.pairs) if (p.i >= n && p.j >= n) ++far_pairs;
   CHECK(far_pairs == 3);
 }
+
+TEST_CASE("pairs: 3-D outlier far away (a cell count that overflows a long)", "[pairs]") {
+  // 200 points in a 1 cm cube with h = 1 mm, and two neighbours 1e4 m away on
+  // every axis: the grid is (1e4 / 2 mm)^3 = 1.25e20 cells, more than
+  // LONG_MAX = 9.2e18, so ncell[0] * ncell[1] * ncell[2] (and the cell keys)
+  // overflow. The sparse path exists for exactly this kind of scene (a
+  // fragment that has flown off), and must give the brute-force pairs. It
+  // once threw std::length_error from the wrapped (negative) total.
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> u(0.0, 0.01);
+  std::vector<Vec<3>> x;
+  std::vector<double> h;
+  for (int k = 0; k < 200; ++k) { x.push_back(Vec<3>(u(rng), u(rng), u(rng))); h.push_back(1e-3); }
+  x.push_back(Vec<3>(1e4, 1e4, 1e4)); h.push_back(1e-3);
+  x.push_back(Vec<3>(1e4 + 1e-3, 1e4, 1e4)); h.push_back(1e-3);
+  compare<3>(x, h, x.size());
+}

@@ -1,3 +1,8 @@
+// Definitions of Engine<D>, included by one translation unit per dimension
+// (engine_1d.cpp, engine_2d.cpp, engine_3d.cpp) so that the three
+// instantiations, each with its pipeline of templated passes, compile in
+// parallel.
+#pragma once
 #include "api/engine.hpp"
 
 #include <algorithm>
@@ -597,9 +602,5 @@ void Engine<D>::record(const std::string& name, double value) {
   s.t.push_back(t_);
   s.value.push_back(value);
 }
-
-template class Engine<1>;
-template class Engine<2>;
-template class Engine<3>;
 
 }  // namespace sphlua

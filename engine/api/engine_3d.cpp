@@ -1,0 +1,5 @@
+#include "api/engine_impl.hpp"
+
+namespace sphlua {
+template class Engine<3>;
+}  // namespace sphlua
