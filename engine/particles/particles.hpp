@@ -54,19 +54,9 @@ struct Particles {
 
   FieldSet fields;
 
-  // Particles [0, owned) are the simulated ones; [owned, size()) are ghost
-  // copies (mirror images at walls and symmetry planes, later halo copies
-  // from other ranks): pair passes read them as neighbours, nothing
-  // integrates them, and reductions and output never see them.
-  std::size_t owned = 0;
-
-  std::size_t size() const { return x.size(); }
-  std::size_t ghosts() const { return size() - owned; }
-
-  // Resizes every allocated field to owned + g entries (capacity is kept,
-  // so a steady ghost count allocates nothing per step).
-  void resize_ghosts(std::size_t g) {
-    const std::size_t n = owned + g;
+ private:
+  // The one list of fields and the effects that own them; new entries are zero.
+  void resize_all(std::size_t n) {
     for (auto* f : {&x, &v, &a}) f->resize(n, Vec::Zero());
     for (auto* f : {&m, &rho, &e, &h, &c, &p, &drho, &de_old, &de_new, &de, &rho0}) f->resize(n, 0.0);
     body.resize(n); material.resize(n); fixed.resize(n);
@@ -78,18 +68,25 @@ struct Particles {
     if (fields.av_switch) alpha_av.resize(n, 0.0);
   }
 
+ public:
+
+  // Particles [0, owned) are the simulated ones; [owned, size()) are ghost
+  // copies (mirror images at walls and symmetry planes, later halo copies
+  // from other ranks): pair passes read them as neighbours, nothing
+  // integrates them, and reductions and output never see them.
+  std::size_t owned = 0;
+
+  std::size_t size() const { return x.size(); }
+  std::size_t ghosts() const { return size() - owned; }
+
+  // Resizes every allocated field to owned + g entries (capacity is kept,
+  // so a steady ghost count allocates nothing per step).
+  void resize_ghosts(std::size_t g) { resize_all(owned + g); }
+
   void allocate(std::size_t n, FieldSet f) {
     fields = f;
     owned = n;
-    x.assign(n, Vec::Zero()); v.assign(n, Vec::Zero()); a.assign(n, Vec::Zero());
-    for (auto* s : {&m, &rho, &e, &h, &c, &p, &drho, &de_old, &de_new, &de, &rho0}) s->assign(n, 0.0);
-    body.assign(n, 0); material.assign(n, 0); fixed.assign(n, 0);
-    if (f.strength) { S.assign(n, Mat3::Zero()); L.assign(n, Mat::Zero()); eps_p.assign(n, 0.0); }
-    if (f.viscosity) { a_av.assign(n, Vec::Zero()); de_av.assign(n, 0.0); mu_max.assign(n, 0.0); }
-    if (f.correction) { a_av_smooth.assign(n, Vec::Zero()); de_av_smooth.assign(n, 0.0); }
-    if (f.artificial_stress) R.assign(n, Mat::Zero());
-    if (f.xsph) v_xsph.assign(n, Vec::Zero());
-    if (f.av_switch) alpha_av.assign(n, 0.0);
+    resize_all(n);
   }
 
   std::vector<std::string> allocated() const {
