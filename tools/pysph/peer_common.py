@@ -96,7 +96,7 @@ class Probe:
             "command": " ".join([sys.executable] + sys.argv),
             "wall_time_s": time.perf_counter() - self._w0,  # solve only, no Cython build
             "cpu_time_s": time.process_time() - self._c0,   # all threads of this process
-            "steps": int(self._last_step),
+            "steps": int(solver.count),
             "t_final": max(float(solver.t), self._last_t),  # solver.t is 0 after a crash
             "stop_reason": stop_reason,
             "particles": sum(counts.values()),
