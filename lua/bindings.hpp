@@ -25,6 +25,13 @@ void register_simulation(lua_State* L, int sph);  // simulation_binding.cpp
 // Installs the whole `sph` table (all of the above) as a global.
 void register_deck_api(lua_State* L);
 
+// simulation_binding.cpp: the simulation a builder method (sim:body,
+// sim:plane, sim:on_step) is called on. Checks that argument 1 is the
+// simulation (`method` names the call for the colon hint), that the run has
+// not started (else "<too_late> before sim:run()"), and that argument 2 is
+// the only one (else "expects one table...: <usage>").
+SimState& building_simulation(lua_State* L, const char* method, const char* too_late, const char* usage);
+
 // bodies.cpp: sim:body{...}
 int sim_body(lua_State* L);
 

@@ -59,12 +59,9 @@ void velocities_from_function(lua_State* L, int fn, BodySpec& body, int dim, con
 }  // namespace
 
 int sim_body(lua_State* L) {
+  SimState& sim = building_simulation(L, "sim:body", "bodies must be added",
+                                      "expects one table of options: sim:body{ name = ..., ... }");
   DeckContext& ctx = DeckContext::get(L);
-  const auto& h = check_handle<SimulationHandle>(L, 1, simulation_type, "self",
-                                                 "a simulation (write sim:body{...}, with a colon)");
-  SimState& sim = ctx.sim(h.id);
-  if (sim.run_started) throw OptionError("bodies must be added before sim:run()");
-  if (lua_gettop(L) != 2) throw OptionError("expects one table of options: sim:body{ name = ..., ... }");
   const int dim = sim.scene.dim;
   OptionReader opt(L, 2);
 

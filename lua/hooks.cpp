@@ -43,13 +43,8 @@ struct LuaHook {
 }  // namespace
 
 int sim_on_step(lua_State* L) {
-  DeckContext& ctx = DeckContext::get(L);
-  const auto& h = check_handle<SimulationHandle>(L, 1, simulation_type, "self",
-                                                 "a simulation (write sim:on_step{...}, with a colon)");
-  SimState& sim = ctx.sim(h.id);
-  if (sim.run_started) throw OptionError("callbacks must be registered before sim:run()");
-  if (lua_gettop(L) != 2)
-    throw OptionError("expects one table: sim:on_step{ every = N, function(s) ... end }");
+  SimState& sim = building_simulation(L, "sim:on_step", "callbacks must be registered",
+                                      "expects one table: sim:on_step{ every = N, function(s) ... end }");
   OptionReader opt(L, 2);
   const long every = static_cast<long>(opt.integer("every", Range::at_least(1)).value_or(1));
   const long n = opt.positional_count();

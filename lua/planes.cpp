@@ -14,12 +14,8 @@
 namespace sphlua::lua {
 
 int sim_plane(lua_State* L) {
-  DeckContext& ctx = DeckContext::get(L);
-  const auto& h = check_handle<SimulationHandle>(L, 1, simulation_type, "self",
-                                                 "a simulation (write sim:plane{...}, with a colon)");
-  SimState& sim = ctx.sim(h.id);
-  if (sim.run_started) throw OptionError("planes must be added before sim:run()");
-  if (lua_gettop(L) != 2) throw OptionError("expects one table of options: sim:plane{ name = ..., ... }");
+  SimState& sim = building_simulation(L, "sim:plane", "planes must be added",
+                                      "expects one table of options: sim:plane{ name = ..., ... }");
   const int dim = sim.scene.dim;
   OptionReader opt(L, 2);
 

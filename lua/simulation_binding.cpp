@@ -344,6 +344,16 @@ int body_tostring(lua_State* L) {
 
 }  // namespace
 
+SimState& building_simulation(lua_State* L, const char* method, const char* too_late, const char* usage) {
+  DeckContext& ctx = DeckContext::get(L);
+  const auto& h = check_handle<SimulationHandle>(L, 1, simulation_type, "self",
+                                                 fmt::format("a simulation (write {}{{...}}, with a colon)", method).c_str());
+  SimState& sim = ctx.sim(h.id);
+  if (sim.run_started) throw OptionError(fmt::format("{} before sim:run()", too_late));
+  if (lua_gettop(L) != 2) throw OptionError(usage);
+  return sim;
+}
+
 void register_simulation(lua_State* L, int sph) {
   static const luaL_Reg sim_meta[] = {{"__tostring", guarded<"tostring", sim_tostring>}, {nullptr, nullptr}};
   static const luaL_Reg sim_methods[] = {
