@@ -19,6 +19,7 @@ local p = sph.params{
   kL = 1.875,            -- first mode
   hdx = 1.3,
   kernel = "cubic-spline",
+  integrator = "leapfrog",   -- | "predictor-corrector"
   av = true, alpha = 1.0, beta = 1.0,
   correction = "shaw-reid", lambda = 1.0, form = "paper",
   artificial_stress = 0.3,   -- eps; 0 = off
@@ -41,7 +42,7 @@ local layers = 3
 
 local sim = sph.simulation{
   dim = 2, name = "plate",
-  kernel = p.kernel, hdx = p.hdx, cfl = p.cfl,
+  kernel = p.kernel, integrator = p.integrator, hdx = p.hdx, cfl = p.cfl,
   dt = p.dt > 0 and p.dt or nil,
   t_end = p.periods * T,
   viscosity = p.av and { alpha = p.alpha, beta = p.beta } or false,

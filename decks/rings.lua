@@ -18,6 +18,7 @@ local p = sph.params{
   dx = 0.0005, hdx = 1.5,
   u_f = 0.059,                 -- impact speed of each ring over c0
   kernel = "cubic-spline",
+  integrator = "leapfrog",   -- | "predictor-corrector"
   av = true, alpha = 1.0, beta = 1.0,
   correction = "off", lambda = 1.0, form = "paper",
   artificial_stress = 0.3,     -- eps; 0 = off
@@ -35,7 +36,7 @@ local u = p.u_f * c0
 
 local sim = sph.simulation{
   dim = 2, name = "rings",
-  kernel = p.kernel, hdx = p.hdx, cfl = p.cfl,
+  kernel = p.kernel, integrator = p.integrator, hdx = p.hdx, cfl = p.cfl,
   dt = p.dt > 0 and p.dt or nil,
   t_end = p.t_end,
   viscosity = p.av and { alpha = p.alpha, beta = p.beta } or false,

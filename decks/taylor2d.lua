@@ -16,6 +16,7 @@ local p = sph.params{
   rho0 = 7850.0, mu = 80e9, yield = 0.6e9,
   C = 3630.0, S = 1.8, Gamma = 1.81,
   hdx = 1.3, kernel = "cubic-spline",
+  integrator = "leapfrog",   -- | "predictor-corrector"
   av = true, alpha = 1.0, beta = 1.0,
   correction = "shaw-reid", lambda = 1.0, form = "paper",
   xsph = 0.0,
@@ -26,7 +27,7 @@ local p = sph.params{
 
 local sim = sph.simulation{
   dim = 2, name = "taylor2d",
-  kernel = p.kernel, hdx = p.hdx, cfl = p.cfl,
+  kernel = p.kernel, integrator = p.integrator, hdx = p.hdx, cfl = p.cfl,
   t_end = p.t_end,
   viscosity = p.av and { alpha = p.alpha, beta = p.beta } or false,
   correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },

@@ -127,6 +127,9 @@ int simulation(lua_State* L) {
   sc.kernel = opt.choice<KernelKind>("kernel", {{"cubic-spline", KernelKind::CubicSpline},
                                                  {"wendland-c2", KernelKind::WendlandC2}})
                   .value_or(sc.kernel);
+  sc.integrator = opt.choice<IntegratorKind>("integrator", {{"leapfrog", IntegratorKind::Leapfrog},
+                                                         {"predictor-corrector", IntegratorKind::PredictorCorrector}})
+                      .value_or(sc.integrator);
   sc.hdx = opt.number("hdx", sc.hdx, Range::positive());
   sc.cfl = opt.number("cfl", sc.cfl, Range::fraction());
   sc.dt = opt.number("dt", 0.0, Range::positive());

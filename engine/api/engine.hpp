@@ -4,11 +4,13 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "api/simulation.hpp"
 #include "diagnostics/field_access.hpp"
 #include "integrators/leapfrog.hpp"
+#include "integrators/predictor_corrector.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
@@ -73,7 +75,7 @@ class Engine final : public Simulation, private StepView {
   std::vector<unsigned char> contact_closed_;
   std::vector<std::size_t> body_begin_;  // particles of body b: [body_begin_[b], body_begin_[b+1])
   Pipeline<D> pipe_;
-  Leapfrog<D> integrator_;
+  std::variant<Leapfrog<D>, PredictorCorrector<D>> integrator_;
   std::unique_ptr<StepContext<D>> ctx_;
   std::map<std::string, ScalarGetter> getters_;
   std::vector<std::string> notes_;  // scene remarks for describe()

@@ -59,6 +59,7 @@ const char* strength_name(StrengthKind k) {
 
 template <int D>
 Engine<D>::Engine(SceneSpec scene) : scene_(std::move(scene)) {
+  if (scene_.integrator == IntegratorKind::PredictorCorrector) integrator_.template emplace<PredictorCorrector<D>>();
   build_particles();
   build_pipeline();
   const int nb = static_cast<int>(scene_.bodies.size());
@@ -128,6 +129,9 @@ void Engine<D>::build_pipeline_with() {
   const bool contact = multibody && scene_.contact == ContactMode::CompressionOnly;
   const bool correction = P_.fields.correction;
   const bool art = P_.fields.artificial_stress;
+  // The leapfrog books the work of the old forces on old pairs (Stage::Work);
+  // the predictor-corrector has no such pass: each evaluation books its own.
+  const bool leapfrog = scene_.integrator == IntegratorKind::Leapfrog;
   using PassPtr = std::unique_ptr<Pass<D>>;
   const ArtificialStressWeight<D> asw{K::W(1.0 / scene_.hdx, 1.0), scene_.artificial_stress.n};
 
@@ -138,13 +142,21 @@ void Engine<D>::build_pipeline_with() {
   }
   // Combinations that cannot occur (artificial stress without strength,
   // contact with one body) return nullptr and are never instantiated.
-  pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C>() -> PassPtr {
-    if constexpr (R && !S) return nullptr;
-    else return std::make_unique<WorkPass<D, A, S, R, C>>(asw);
-  }, av, strength, art, contact));
-  if (P_.fields.xsph) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps));
+  // The volume form of the momentum equation goes with the volume-form
+  // continuity (physics/stress.hpp); it matters where neighbours' densities
+  // differ, i.e. between bodies: one body keeps the mass form's momentum.
+  const bool volume = scene_.volume_continuity && multibody;
+  if (scene_.volume_continuity && !multibody)
+    notes_.push_back("continuity = volume with one body: the momentum equation keeps the sigma/rho^2 form");
+  if (leapfrog)
+    pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool V>() -> PassPtr {
+      if constexpr (R && !S) return nullptr;
+      else return std::make_unique<WorkPass<D, A, S, R, C, V>>(asw);
+    }, av, strength, art, contact, volume));
+  if (P_.fields.xsph && leapfrog) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps));
   if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::Rebuild));
   pipe_.add(std::make_unique<NeighbourPass<D, K>>());
+  if (P_.fields.xsph && !leapfrog) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps, Stage::Pair1));
   pipe_.add(dispatch_bools([&]<bool S, bool C, bool Vol>() -> PassPtr {
     return std::make_unique<ContinuityPass<D, S, C, Vol>>(scene_.hdx);
   }, strength, contact, scene_.volume_continuity));
@@ -180,10 +192,10 @@ void Engine<D>::build_pipeline_with() {
   if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::State));
   const bool sw = P_.fields.av_switch;
   if (sw) pipe_.add(std::make_unique<AvSwitchPass<D>>(scene_.viscosity.alpha_min, scene_.viscosity.alpha, scene_.viscosity.decay));
-  pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool M, bool W>() -> PassPtr {
-    if constexpr ((R && !S) || (C && !M) || (W && !A)) return nullptr;
-    else return std::make_unique<MomentumPass<D, A, S, R, C, M, W>>(vp, asw);
-  }, av, strength, art, contact, multibody, sw));
+  pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool M, bool W, bool V>() -> PassPtr {
+    if constexpr ((R && !S) || (C && !M) || (W && !A) || (V && !M)) return nullptr;
+    else return std::make_unique<MomentumPass<D, A, S, R, C, M, W, V>>(vp, asw);
+  }, av, strength, art, contact, multibody, sw, volume));
 
   Vec g;
   for (int d = 0; d < D; ++d) g[d] = scene_.gravity[d];
@@ -201,7 +213,7 @@ void Engine<D>::build_pipeline_with() {
         default: return std::make_unique<ShawReidCorrectionPass<D, K, C, CorrectionVariant::Paper>>(lambda);
       }
     }, contact));
-    if (scene_.correction.form == CorrectionForm::Conservative)
+    if (scene_.correction.form == CorrectionForm::Conservative && leapfrog)
       pipe_.add(std::make_unique<CorrectionWorkPass<D>>(lambda));
   }
   else if (scene_.correction.kind != CorrectionKind::Off)
@@ -226,6 +238,9 @@ std::string Engine<D>::describe() const {
   if (scene_.dt > 0) o << "fixed dt " << scene_.dt;
   else o << "CFL " << scene_.cfl;
   o << ", t_end " << scene_.t_end << "\n";
+  o << "integrator: " << (scene_.integrator == IntegratorKind::Leapfrog
+                              ? "leapfrog (kick-drift-kick, 1 force evaluation per step)"
+                              : "predictor-corrector (midpoint, 2 force evaluations per step)") << "\n";
   o << "bodies:\n";
   for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
     const auto& body = scene_.bodies[b];
@@ -334,7 +349,7 @@ void Engine<D>::start() {
     writer_ = std::make_unique<SnapshotWriter>(scene_.output.dir, scene_.output.name, D);
     add_time("output", seconds_since(t0));
   }
-  integrator_.start(pipe_, *ctx_);
+  std::visit([&](auto& in) { in.start(pipe_, *ctx_); }, integrator_);
   pair_evaluations_ += static_cast<long>(pairs_.pairs.size());
   dt_ = next_dt();
   dt_first_ = dt_;
@@ -348,8 +363,9 @@ template <int D>
 void Engine<D>::one_step() {
   Real dt = dt_;
   if (scene_.t_end > 0 && t_ + dt > scene_.t_end) dt = scene_.t_end - t_;
-  integrator_.step(pipe_, *ctx_, dt);
-  pair_evaluations_ += static_cast<long>(pairs_.pairs.size());
+  std::visit([&](auto& in) { in.step(pipe_, *ctx_, dt); }, integrator_);
+  const long evaluations = scene_.integrator == IntegratorKind::Leapfrog ? 1 : 2;
+  pair_evaluations_ += evaluations * static_cast<long>(pairs_.pairs.size());
   t_ += dt;
   ++step_;
   const auto t1 = Clock::now();

@@ -132,8 +132,15 @@ struct OutputSpec {
   bool progress = false;              // progress line on stderr
 };
 
+// Time integration (formulation.md 10). Leapfrog: kick-drift-kick, one force
+// evaluation per step. Predictor-corrector: a half-step predictor and a
+// midpoint corrector, two evaluations per step (PySPH's EPEC, so that runs
+// can be compared like for like).
+enum class IntegratorKind { Leapfrog, PredictorCorrector };
+
 struct SceneSpec {
   int dim = 0;
+  IntegratorKind integrator = IntegratorKind::Leapfrog;
   KernelKind kernel = KernelKind::CubicSpline;
   double hdx = 1.3;
   double cfl = 0.3;

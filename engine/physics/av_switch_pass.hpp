@@ -27,7 +27,8 @@ class AvSwitchPass final : public Pass<D> {
     for (std::size_t i = 0; i < P.owned; ++i) {
       const Real rate = 1.0 / (P.h[i] / (decay_ * P.c[i]));
       const Real source = std::max(P.drho[i] / P.rho[i], 0.0);  // = max(-div v, 0)
-      const Real a = (P.alpha_av[i] + dt * (rate * amin_ + source * amax_)) / (1.0 + dt * (rate + source));
+      const Real a0 = ctx.alpha_base ? (*ctx.alpha_base)[i] : P.alpha_av[i];
+      const Real a = (a0 + dt * (rate * amin_ + source * amax_)) / (1.0 + dt * (rate + source));
       P.alpha_av[i] = std::clamp(a, amin_, amax_);
     }
   }

@@ -65,8 +65,9 @@ class StrengthPass final : public Pass<D> {
     const Real dt = ctx.dt;
     for (int i : idx_) {
       const Mat3 L3 = embed<D>(P.L[i]);
-      Mat3 S1 = jaumann_update(P.S[i], L3, mu_, dt);
+      Mat3 S1 = jaumann_update(ctx.S_base ? (*ctx.S_base)[i] : P.S[i], L3, mu_, dt);
       if constexpr (plastic) {
+        if (ctx.eps_p_base) P.eps_p[i] = (*ctx.eps_p_base)[i];
         // equivalent strain rate sqrt(2/3 D':D') for rate-dependent models
         const Mat3 Dd = deviator(0.5 * (L3 + L3.transpose()));
         const Real rate = std::sqrt(2.0 / 3.0 * (Dd.array() * Dd.array()).sum());

@@ -1,6 +1,7 @@
 // Pair pass 2 (formulation.md 3, 5 and 11.5), at the new positions and
 // pressures, with the half-step velocity:
 //   dv_i/dt  = sum_j m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) . grad_i W_ij
+//   (with the volume-form continuity, Volume: (sigma_i + sigma_j)/(rho_i rho_j), see stress.hpp)
 //   de_new_i = -1/2 sum_j m_j v_ij . (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) . grad_i W_ij
 // The energy rate is the pair form of the work of exactly these forces
 // (Gray, Monaghan & Swift 2001, eq. 3): for sigma = -P I it is the
@@ -45,7 +46,8 @@ struct ArtificialStressWeight {
   }
 };
 
-template <int D, bool AV, bool Strength, bool ArtStress, bool Contact, bool MultiBody, bool Switch = false>
+template <int D, bool AV, bool Strength, bool ArtStress, bool Contact, bool MultiBody, bool Switch = false,
+          bool Volume = false>
 class MomentumPass final : public Pass<D> {
  public:
   MomentumPass(ViscosityParams av, ArtificialStressWeight<D> asw) : av_(av), asw_(asw) {}
@@ -53,6 +55,7 @@ class MomentumPass final : public Pass<D> {
   Stage stage() const override { return Stage::Pair2; }
   std::string terms() const override {
     std::string t = Strength ? "momentum (pressure + deviatoric stress)" : "momentum (pressure)";
+    if (Volume) t += " in the volume form (sigma_i + sigma_j)/(rho_i rho_j)";
     t += Strength ? ", work of pressure and deviatoric stress" : ", pressure work";
     if (ArtStress) t += ", artificial stress (R_i + R_j) f_ij^n";
     if (AV) t += Switch ? ", Monaghan AV with per-particle alpha (Morris-Monaghan switch; a_av, de_av kept separately)"
@@ -71,7 +74,7 @@ class MomentumPass final : public Pass<D> {
       P.a[i].setZero();
       P.de_new[i] = 0.0;
       P.de[i] = 0.0;
-      sr2_[i] = stress_over_rho2<D, Strength>(P, static_cast<int>(i));
+      sr2_[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
       if constexpr (AV) { P.a_av[i].setZero(); P.de_av[i] = 0.0; P.mu_max[i] = 0.0; }
     }
     if constexpr (MultiBody) {
@@ -89,7 +92,7 @@ class MomentumPass final : public Pass<D> {
       const Vec g = pr.F * pr.xij;
       const Vec vij = P.v[i] - P.v[j];
       const Real vdw = vij.dot(g);
-      const Mat s = sr2_[i] + sr2_[j];
+      const Mat s = pair_stress_scale<D, Volume>(P, i, j) * (sr2_[i] + sr2_[j]);
       Vec f = s * g;  // per unit neighbour mass
       if constexpr (ArtStress) f += (asw_(pr.W, 0.5 * (P.h[i] + P.h[j])) * (P.R[i] + P.R[j])) * g;
       if constexpr (AV) {

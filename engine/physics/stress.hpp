@@ -5,6 +5,35 @@
 
 namespace sphlua {
 
+// The Cauchy stress sigma = -P I + S (in-plane part).
+template <int D, bool Strength>
+inline typename Dim<D>::Mat cauchy_stress(const Particles<D>& P, int i) {
+  using Mat = typename Dim<D>::Mat;
+  Mat s = -P.p[i] * Mat::Identity();
+  if constexpr (Strength) s += in_plane<D>(P.S[i]);
+  return s;
+}
+
+// The stress weight of particle i in the momentum equation: sigma_i / rho_i^2
+// (the mass form), or sigma_i alone for the volume form, whose pair weight
+// (sigma_i + sigma_j) / (rho_i rho_j) is what the volume-form continuity
+// equation implies for an energy-conserving pair (it follows from
+// dE/dt = sum m_i P_i / rho_i^2 drho_i/dt, as the sigma/rho^2 form follows from
+// the mass form): pairing the volume continuity with the sigma/rho^2 momentum
+// creates energy at a density jump (measured: 1-D rods of density ratio 20
+// bonded together reached 47x their particle speed).
+template <int D, bool Strength, bool Volume>
+inline typename Dim<D>::Mat stress_weight(const Particles<D>& P, int i) {
+  if constexpr (Volume) return cauchy_stress<D, Strength>(P, i);
+  else return cauchy_stress<D, Strength>(P, i) / (P.rho[i] * P.rho[i]);
+}
+
+template <int D, bool Volume>
+inline Real pair_stress_scale(const Particles<D>& P, int i, int j) {
+  if constexpr (Volume) return 1.0 / (P.rho[i] * P.rho[j]);
+  else { (void)P; (void)i; (void)j; return 1.0; }
+}
+
 template <int D, bool Strength>
 inline typename Dim<D>::Mat stress_over_rho2(const Particles<D>& P, int i) {
   using Mat = typename Dim<D>::Mat;

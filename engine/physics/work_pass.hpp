@@ -15,7 +15,7 @@
 
 namespace sphlua {
 
-template <int D, bool AV, bool Strength, bool ArtStress, bool Contact>
+template <int D, bool AV, bool Strength, bool ArtStress, bool Contact, bool Volume = false>
 class WorkPass final : public Pass<D> {
  public:
   explicit WorkPass(ArtificialStressWeight<D> asw = {}) : asw_(asw) {}
@@ -31,7 +31,7 @@ class WorkPass final : public Pass<D> {
     sr2_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       P.de_old[i] = 0.0;
-      sr2_[i] = stress_over_rho2<D, Strength>(P, static_cast<int>(i));
+      sr2_[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
     }
     const auto& pairs = ctx.pairs.pairs;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -40,7 +40,7 @@ class WorkPass final : public Pass<D> {
       const int i = pr.i, j = pr.j;
       const Vec vij = P.v[i] - P.v[j];
       const Vec g = pr.F * pr.xij;
-      typename Dim<D>::Mat s = sr2_[i] + sr2_[j];
+      typename Dim<D>::Mat s = pair_stress_scale<D, Volume>(P, i, j) * (sr2_[i] + sr2_[j]);
       if constexpr (ArtStress) s += asw_(pr.W, 0.5 * (P.h[i] + P.h[j])) * (P.R[i] + P.R[j]);
       Real w = -0.5 * vij.dot(s * g);
       if constexpr (AV) w += 0.5 * ctx.pair_pi[k] * vij.dot(g);

@@ -12,9 +12,11 @@ namespace sphlua {
 template <int D>
 class XsphPass final : public Pass<D> {
  public:
-  explicit XsphPass(Real eps) : eps_(eps) {}
+  // Leapfrog: on the old pairs before the drift (Stage::Work); the
+  // predictor-corrector: on the new pairs of each evaluation (Stage::Pair1).
+  explicit XsphPass(Real eps, Stage stage = Stage::Work) : eps_(eps), stage_(stage) {}
   std::string name() const override { return "xsph"; }
-  Stage stage() const override { return Stage::Work; }
+  Stage stage() const override { return stage_; }
   std::string terms() const override { return "XSPH velocity smoothing, eps = " + std::to_string(eps_); }
   void run(StepContext<D>& ctx) override {
     using Vec = typename Dim<D>::Vec;
@@ -33,6 +35,7 @@ class XsphPass final : public Pass<D> {
 
  private:
   Real eps_;
+  Stage stage_;
 };
 
 }  // namespace sphlua

@@ -40,6 +40,11 @@ struct StepContext {
   std::vector<Real>& pair_pi;          // Pi_ij of the last momentum pass (AV only)
   Real dt = 0.0;                       // for point passes that integrate (constitutive)
   int bodies = 1;
+  // When set, the constitutive passes integrate from these start-of-step
+  // values instead of the current ones (the predictor-corrector's corrector).
+  const std::vector<Mat3>* S_base = nullptr;
+  const std::vector<Real>* eps_p_base = nullptr;
+  const std::vector<Real>* alpha_base = nullptr;
 };
 
 template <int D>

@@ -68,3 +68,32 @@ add_test(NAME "deck: rings stay whole only with artificial stress"
     "AS.stable == 1" "AS.max_detached_particles == 0" "NO.stable == 0" "NO.max_detached_particles > 100"
     "abs(AS.ke_initial / 124.5 - 1) < 0.01")
 set_tests_properties("deck: rings stay whole only with artificial stress" PROPERTIES FIXTURES_REQUIRED "rings_as;rings_noas")
+
+# P5, coarse (dx = 0.8 mm, 2,080 particles, ~3,000 steps): the copper bar
+# comes to rest with a final length within 5 % of the literature's 21.4 mm
+# (measured 20.99 mm here; 20.87 mm at dx = 0.4 mm, see the README).
+set(TAYLOR3D ${PROJECT_SOURCE_DIR}/decks/taylor3d.lua)
+add_test(NAME "deck: taylor3d (coarse) runs to rest" COMMAND sphlua ${TAYLOR3D} dx=0.0008 snapshots=1 --out ${ROUT}/taylor3d)
+set_tests_properties("deck: taylor3d (coarse) runs to rest" PROPERTIES FIXTURES_SETUP taylor3d)
+add_test(NAME "deck: taylor3d final length within 5 % of 21.4 mm"
+  COMMAND ${SPHLUA_CHECK} T=${ROUT}/taylor3d/summary.json
+    "abs(T.final_length_mm / 21.4 - 1) < 0.05" "T.ke_fraction_final < 0.01" "T.max_eps_p > 1")
+set_tests_properties("deck: taylor3d final length within 5 % of 21.4 mm" PROPERTIES FIXTURES_REQUIRED taylor3d)
+
+# P7, coarse (dx = 0.4 mm, 1,090 particles): stable to the end at 3.1 and at
+# 6 km/s by the benchmark's criteria; without AV the same input fails, and
+# the run stops with a diagnosis instead of producing numbers.
+set(HVI ${PROJECT_SOURCE_DIR}/decks/hvi.lua)
+foreach(v 3100 6000)
+  add_test(NAME "deck: hvi at ${v} m/s" COMMAND sphlua ${HVI} dx=0.0004 v0=${v} snapshots=1 --out ${ROUT}/hvi_${v})
+  set_tests_properties("deck: hvi at ${v} m/s" PROPERTIES FIXTURES_SETUP hvi_${v})
+  add_test(NAME "deck: hvi at ${v} m/s is stable"
+    COMMAND ${SPHLUA_CHECK} H=${ROUT}/hvi_${v}/summary.json
+      "H.stable == 1" "H.max_speed_ratio < 2" "H.dt_ratio_min > 1e-3" "H.energy_drift_max < 0.05"
+      "H.t_final >= 8e-6 * (1 - 1e-9)" "H.perforated == 1")
+  set_tests_properties("deck: hvi at ${v} m/s is stable" PROPERTIES FIXTURES_REQUIRED hvi_${v})
+endforeach()
+add_test(NAME "deck: hvi without AV stops with a diagnosis (exit 3)"
+  COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/expect_exit.sh 3
+    "numerical failure at step [0-9]+.*field '[a-z]+' of particle [0-9]+ of body '(projectile|plate)'"
+    $<TARGET_FILE:sphlua> ${HVI} dx=0.0004 av=false snapshots=1 --out ${ROUT}/hvi_noav)

@@ -125,3 +125,57 @@ TEST_CASE("volume-form continuity: same rods physics, exact for uniform mass", "
   CHECK(b->describe().find("volume form") != std::string::npos);
   CHECK(a->describe().find("volume form") == std::string::npos);
 }
+
+TEST_CASE("volume form at a density jump of 20: energy conserved, transmitted stress right", "[continuity][energy]") {
+  // A heavy rod (20 rho0, same K) bonded to a light one at rest, the heavy
+  // one moving at v0. The volume-form continuity with its own momentum form
+  // (sigma_i + sigma_j)/(rho_i rho_j) conserves energy; pairing it with the
+  // sigma/rho^2 momentum created energy here (particles at 47x v0). The
+  // interface velocity from 1-D wave theory: Z1 v0 / (Z1 + Z2), Z = rho c.
+  const double rho = 7850, K = 1.667e11, ratio = 20, v0 = 10;
+  SceneSpec s;
+  s.dim = 1;
+  s.cfl = 0.3;
+  s.t_end = 1.5e-5;  // the light rod's wave has not reached its far end (0.1 m / 4600 m/s = 2.2e-5 s)
+  s.contact = ContactMode::Continuum;
+  s.volume_continuity = true;
+  s.viscosity.enabled = false;
+  MaterialSpec light, heavy;
+  light.name = "light";
+  light.rho0 = rho;
+  light.eos.K = K;
+  heavy = light;
+  heavy.name = "heavy";
+  heavy.rho0 = ratio * rho;
+  s.materials = {heavy, light};
+  const double dx = 0.1 / 200;
+  BodySpec h, l;
+  h.name = "heavy";
+  h.material = 0;
+  h.dx = dx;
+  h.x = lattice_fill(*make_segment(-0.1, 0.0), 1, dx);
+  h.v.assign(h.x.size(), {v0, 0, 0});
+  l.name = "light";
+  l.material = 1;
+  l.dx = dx;
+  l.x = lattice_fill(*make_segment(0.0, 0.1), 1, dx);
+  l.v.assign(l.x.size(), {0, 0, 0});
+  s.bodies = {h, l};
+  auto sim = Simulation::create(s);
+  double e0 = -1, drift = 0;
+  sim->add_hook(1, [&](StepView& v) {
+    if (e0 < 0) e0 = v.total_energy();
+    drift = std::max(drift, std::abs(v.total_energy() / e0 - 1));
+  });
+  sim->run();
+  const double Z1 = ratio * rho * std::sqrt(K / (ratio * rho)), Z2 = rho * std::sqrt(K / rho);
+  const double v_interface = Z1 * v0 / (Z1 + Z2);
+  // the light rod's particles behind the front, away from the interface
+  const double v_light = sim->state().reduce("vx", Reduce::Mean, {1, 10, 60});
+  const double vmax = sim->state().reduce("vx", Reduce::Max);
+  INFO("energy drift " << drift << ", light rod velocity " << v_light << " (theory " << v_interface << "), max vx " << vmax);
+  CHECK(drift < 1e-4);
+  CHECK(v_light == Approx(v_interface).epsilon(0.03));
+  CHECK(vmax < 1.5 * v0);
+  CHECK(sim->describe().find("(sigma_i + sigma_j)/(rho_i rho_j)") != std::string::npos);
+}
