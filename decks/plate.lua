@@ -26,7 +26,7 @@ local p = sph.params{
   xsph = 0.5,                -- eps; 0 = off
   dt = 0.0,              -- 0: CFL; PySPH's input uses 1e-5
   cfl = 0.3,
-  periods = 3.2,         -- run length in theoretical periods
+  periods = 3.6,         -- run length in theoretical periods (3 swings and more at +12 %)
   snapshots = 40,
 }
 
@@ -97,17 +97,19 @@ end }
 sim:run()
 
 -- period from the upward zero crossings of the tip displacement (the tip
--- starts at y = 0 moving up: t = 0 is the first), amplitude from the extremes
--- between them
+-- starts at y = 0 moving up: t = 0 is the first); amplitude from the extreme
+-- of each half swing (between successive crossings either way), so that the
+-- decay is read from the last complete swing whatever the period turns out to be
 local t, y = sim:series("tip_y")
-local crossings, amps, peak = { 0.0 }, {}, 0
+local crossings, swings, peak = { 0.0 }, {}, 0
 for i = 2, #y do
   peak = math.max(peak, math.abs(y[i]))
-  if y[i - 1] < 0 and y[i] >= 0 then
-    local tc = t[i - 1] + (t[i] - t[i - 1]) * (-y[i - 1]) / (y[i] - y[i - 1])
-    crossings[#crossings + 1] = tc
-    amps[#amps + 1] = peak
+  if (y[i - 1] < 0) ~= (y[i] < 0) then
+    swings[#swings + 1] = peak
     peak = 0
+    if y[i - 1] < 0 then
+      crossings[#crossings + 1] = t[i - 1] + (t[i] - t[i - 1]) * (-y[i - 1]) / (y[i] - y[i - 1])
+    end
   end
 end
 if #crossings >= 2 then
@@ -116,6 +118,10 @@ if #crossings >= 2 then
   sim:report("period_err", period / T - 1)
 end
 sim:report("period_exact_s", T)
-if #amps >= 3 then sim:report("amplitude_decay", amps[3] / amps[1]) end
-if #amps >= 1 then sim:report("amplitude_first_m", amps[1]) end
+if #swings >= 1 then sim:report("amplitude_first_m", swings[1]) end
+if #swings >= 2 then
+  -- the last complete swing over the first: 1 = no loss of amplitude
+  sim:report("amplitude_decay", swings[#swings] / swings[1])
+  sim:report("amplitude_decay_periods", (#swings - 1) / 2)
+end
 sim:report("periods_measured", math.max(#crossings - 1, 0))
