@@ -62,9 +62,16 @@ local right = sim:body{ name = "right", material = rubber, dx = p.dx, shape = ri
 
 -- every 10 steps: kinetic energy, contact force, fragmentation, approach speed
 local ke0, touched, separated_at, worst_detached = nil, false, nil, 0
+local E0, worst_drift, worst_dp = nil, 0, 0
+local mass_u                                 -- total mass x impact speed, the momentum scale
 sim:on_step{ every = 10, function(s)
   local ke = s:kinetic_energy()
   ke0 = ke0 or ke
+  E0 = E0 or s:total_energy()
+  mass_u = mass_u or s:sum("m") * u
+  worst_drift = math.max(worst_drift, math.abs(s:total_energy() / E0 - 1))
+  local pm = s:momentum()
+  worst_dp = math.max(worst_dp, math.sqrt(pm[1] ^ 2 + pm[2] ^ 2) / mass_u)
   s:record("ke", ke)
   local f = math.abs(s:contact_force(left)[1])
   s:record("contact_force", f)
@@ -84,6 +91,8 @@ sim:report("ke_initial", ke0)
 sim:report("ke_final", ke[#ke])
 sim:report("ke_recovery", ke[#ke] / ke0)
 sim:report("max_detached_particles", worst_detached)
+sim:report("energy_drift_max", worst_drift)
+sim:report("momentum_drift_max", worst_dp)
 sim:report("stable", worst_detached == 0 and 1 or 0)
 sim:report("separated", separated_at and 1 or 0)
 if separated_at then sim:report("separation_time_s", separated_at) end

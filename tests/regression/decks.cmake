@@ -97,3 +97,20 @@ add_test(NAME "deck: hvi without AV stops with a diagnosis (exit 3)"
   COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/expect_exit.sh 3
     "numerical failure at step [0-9]+.*field '[a-z]+' of particle [0-9]+ of body '(projectile|plate)'"
     $<TARGET_FILE:sphlua> ${HVI} dx=0.0004 av=false snapshots=1 --out ${ROUT}/hvi_noav)
+
+# Conservative correction on the rings (two bodies, contact, artificial
+# stress, XSPH; dx = 2 mm, 1.5e-4 s): momentum to round-off and total energy
+# to the integrator's accuracy (measured 3e-5, as AV alone); the paper's form
+# on the same run drifts 12 % in energy and 5e-4 in momentum, so the check
+# can tell them apart.
+foreach(form conservative paper)
+  add_test(NAME "deck: rings, correction form ${form}"
+    COMMAND sphlua ${RINGS} dx=0.002 t_end=1.5e-4 correction=shaw-reid form=${form} snapshots=1 --out ${ROUT}/rings_${form})
+  set_tests_properties("deck: rings, correction form ${form}" PROPERTIES FIXTURES_SETUP rings_${form})
+endforeach()
+add_test(NAME "deck: rings, conservative correction keeps momentum and energy"
+  COMMAND ${SPHLUA_CHECK} C=${ROUT}/rings_conservative/summary.json P=${ROUT}/rings_paper/summary.json
+    "C.momentum_drift_max < 1e-12" "C.energy_drift_max < 2e-4" "P.energy_drift_max > 10 * C.energy_drift_max"
+    "P.momentum_drift_max > 1e-6")
+set_tests_properties("deck: rings, conservative correction keeps momentum and energy"
+  PROPERTIES FIXTURES_REQUIRED "rings_conservative;rings_paper")
