@@ -114,3 +114,18 @@ add_test(NAME "deck: rings, conservative correction keeps momentum and energy"
     "P.momentum_drift_max > 1e-6")
 set_tests_properties("deck: rings, conservative correction keeps momentum and energy"
   PROPERTIES FIXTURES_REQUIRED "rings_conservative;rings_paper")
+
+# P4 at the default (PySPH's) resolution, dx = 0.385 mm, AV + correction: the
+# bar comes to rest, and its final length and face width lie in a band from
+# the convergence study (README: L/L0 0.832, 0.810, 0.797 and face/W0 2.35,
+# 2.55, 2.58 at dx = 0.77, 0.385, 0.19 mm; Richardson's estimate of the limit
+# L/L0 = 0.78). AV alone gives 0.842 and 2.23 here (more of the kinetic
+# energy heats instead of deforming), outside the band; PySPH on the same
+# input does not come to rest (it springs back off the wall).
+set(TAYLOR2D ${PROJECT_SOURCE_DIR}/decks/taylor2d.lua)
+add_test(NAME "deck: taylor2d comes to rest" COMMAND sphlua ${TAYLOR2D} snapshots=1 --out ${ROUT}/taylor2d)
+set_tests_properties("deck: taylor2d comes to rest" PROPERTIES FIXTURES_SETUP taylor2d)
+add_test(NAME "deck: taylor2d final shape inside the convergence band"
+  COMMAND ${SPHLUA_CHECK} T=${ROUT}/taylor2d/summary.json
+    "T.ke_fraction_final < 0.01" "0.78 <= T.final_length <= 0.83" "2.4 <= T.face_width <= 2.7")
+set_tests_properties("deck: taylor2d final shape inside the convergence band" PROPERTIES FIXTURES_REQUIRED taylor2d)
