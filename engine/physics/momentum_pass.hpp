@@ -2,13 +2,18 @@
 // pressures, with the half-step velocity:
 //   dv_i/dt  = sum_j m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) . grad_i W_ij
 //   (with the volume-form continuity, Volume: (sigma_i + sigma_j)/(rho_i rho_j), see stress.hpp)
-//   de_new_i = -1/2 sum_j m_j v_ij . (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) . grad_i W_ij
-// The energy rate is the pair form of the work of exactly these forces
-// (Gray, Monaghan & Swift 2001, eq. 3): for sigma = -P I it is the
-// formulation's pressure term, and its deviatoric part replaces
-// (1/rho) S : epsdot, a different discretisation of the same work that does
-// not mirror the momentum equation and so drifts (measured 1.7e-3 in 200
-// steps of an elastic 2-D impact with AV off).
+//   de_new_i = - sum_j m_j v_ij . (sigma_i/rho_i^2) . grad_i W_ij  +  1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij
+// The energy rate is the work of exactly these forces, each particle booked
+// with its own stress (for sigma = -P I: de_i = (P_i/rho_i^2) drho_i/dt, the
+// thermodynamically consistent split); the sum over particles is the same as
+// the half-and-half split of formulation.md 3 (so total energy is exact the
+// same way), but a particle no longer receives half of a neighbour's work:
+// at a shock front that half drove the cold side's e to -6e9 J/kg and the
+// Mie-Grueneisen pressure to -5e15 Pa (P7 at 6 km/s, dx = 0.1 mm: a NaN
+// after 298 steps). AV and artificial stress stay split half and half. The
+// deviatoric part replaces (1/rho) S : epsdot, which does not mirror the
+// momentum equation and so drifts (1.7e-3 in 200 steps of an elastic 2-D
+// impact with AV off).
 // and, when viscosity is on (Monaghan & Gingold 1983), the AV parts kept apart:
 //   Pi_ij    = (-alpha cbar mu_ij + beta mu_ij^2) / rhobar  for v_ij . x_ij < 0
 //   mu_ij    = h_ij v_ij . x_ij / (r_ij^2 + eta^2 h_ij^2)
@@ -92,9 +97,14 @@ class MomentumPass final : public Pass<D> {
       const Vec g = pr.F * pr.xij;
       const Vec vij = P.v[i] - P.v[j];
       const Real vdw = vij.dot(g);
-      const Mat s = pair_stress_scale<D, Volume>(P, i, j) * (sr2_[i] + sr2_[j]);
-      Vec f = s * g;  // per unit neighbour mass
-      if constexpr (ArtStress) f += (asw_(pr.W, 0.5 * (P.h[i] + P.h[j])) * (P.R[i] + P.R[j])) * g;
+      const Real scale = pair_stress_scale<D, Volume>(P, i, j);
+      const Vec fi = scale * (sr2_[i] * g), fj = scale * (sr2_[j] * g);  // each particle's own stress
+      Vec f = fi + fj;  // per unit neighbour mass
+      Vec fshared = Vec::Zero();  // the terms whose work is split half and half
+      if constexpr (ArtStress) {
+        fshared = (asw_(pr.W, 0.5 * (P.h[i] + P.h[j])) * (P.R[i] + P.R[j])) * g;
+        f += fshared;
+      }
       if constexpr (AV) {
         const Real vx = vij.dot(pr.xij);
         if (vx < 0) {
@@ -118,13 +128,14 @@ class MomentumPass final : public Pass<D> {
           P.mu_max[i] = std::max(P.mu_max[i], -mu);
           P.mu_max[j] = std::max(P.mu_max[j], -mu);
           f += fa;
+          fshared += fa;
         }
       }
       P.a[i] += P.m[j] * f;
       P.a[j] -= P.m[i] * f;
-      const Real pw = -0.5 * vij.dot(f);
-      P.de_new[i] += P.m[j] * pw;
-      P.de_new[j] += P.m[i] * pw;
+      const Real pw = -0.5 * vij.dot(fshared);
+      P.de_new[i] += P.m[j] * (pw - vij.dot(fi));
+      P.de_new[j] += P.m[i] * (pw - vij.dot(fj));
       if constexpr (MultiBody) {
         if (P.body[i] != P.body[j]) {
           const Vec fij = P.m[i] * P.m[j] * f;

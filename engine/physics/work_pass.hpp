@@ -1,6 +1,7 @@
 // The work of the old forces on the half-step velocity, on the old pair list
 // (before the neighbour rebuild), with the old P, rho and Pi:
-//   de_old_i = -1/2 sum_j m_j v_ij . (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) . grad_i W_ij
+//   de_old_i = - sum_j m_j v_ij . (sigma_i/rho_i^2) . grad_i W_ij + 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij
+//   (each particle its own stress work, AV halved: see momentum_pass.hpp)
 // Leapfrog changes the kinetic energy by dt/2 sum_i m_i (a^n + a^{n+1}) . v^{n+1/2}
 // (plus a bounded, telescoping term); this pass and the momentum pass give
 // exactly the two halves of that as internal energy, so with AV off total
@@ -40,12 +41,14 @@ class WorkPass final : public Pass<D> {
       const int i = pr.i, j = pr.j;
       const Vec vij = P.v[i] - P.v[j];
       const Vec g = pr.F * pr.xij;
-      typename Dim<D>::Mat s = pair_stress_scale<D, Volume>(P, i, j) * (sr2_[i] + sr2_[j]);
-      if constexpr (ArtStress) s += asw_(pr.W, 0.5 * (P.h[i] + P.h[j])) * (P.R[i] + P.R[j]);
-      Real w = -0.5 * vij.dot(s * g);
+      // as in the momentum pass: own stress to each particle, AV and artificial stress halved
+      const Real scale = pair_stress_scale<D, Volume>(P, i, j);
+      const Real wi = -scale * vij.dot(sr2_[i] * g), wj = -scale * vij.dot(sr2_[j] * g);
+      Real w = 0.0;
+      if constexpr (ArtStress) w -= 0.5 * vij.dot((asw_(pr.W, 0.5 * (P.h[i] + P.h[j])) * (P.R[i] + P.R[j])) * g);
       if constexpr (AV) w += 0.5 * ctx.pair_pi[k] * vij.dot(g);
-      P.de_old[i] += P.m[j] * w;
-      P.de_old[j] += P.m[i] * w;
+      P.de_old[i] += P.m[j] * (w + wi);
+      P.de_old[j] += P.m[i] * (w + wj);
     }
   }
 

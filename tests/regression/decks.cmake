@@ -129,3 +129,22 @@ add_test(NAME "deck: taylor2d final shape inside the convergence band"
   COMMAND ${SPHLUA_CHECK} T=${ROUT}/taylor2d/summary.json
     "T.ke_fraction_final < 0.01" "0.78 <= T.final_length <= 0.83" "2.4 <= T.face_width <= 2.7")
 set_tests_properties("deck: taylor2d final shape inside the convergence band" PROPERTIES FIXTURES_REQUIRED taylor2d)
+
+# P6 at dx = 2 mm (5 particles through the depth), AV off: the permanent tip
+# deflection within 30 % of the rigid-plastic 16.6 mm (measured 0.72 of it)
+# and following V0^2 from 5 to 10 m/s (measured ratio 4.2). With AV on, in
+# every form (alone, paper, conservative, MM switch), the same runs keep only
+# 0.36 of it: at five particles through the depth the AV acts at the kernel
+# scale of the bending field, where its smoothed part, which the correction
+# removes, is not its whole (README, P6).
+set(PARKES ${PROJECT_SOURCE_DIR}/decks/parkes.lua)
+foreach(v 5 10)
+  add_test(NAME "deck: parkes AV off at V0 = ${v}" COMMAND sphlua ${PARKES} dx=0.002 av=false V0=${v} snapshots=1 --out ${ROUT}/parkes_${v})
+  set_tests_properties("deck: parkes AV off at V0 = ${v}" PROPERTIES FIXTURES_SETUP parkes_${v})
+endforeach()
+add_test(NAME "deck: parkes tip deflection near rigid-plastic and growing with V0^2"
+  COMMAND ${SPHLUA_CHECK} A=${ROUT}/parkes_5/summary.json B=${ROUT}/parkes_10/summary.json
+    "abs(B.tip_deflection_ratio - 1) < 0.3" "B.tip_deflection_mm < B.rigid_plastic_mm"
+    "3.4 < B.tip_deflection_mm / A.tip_deflection_mm < 4.6" "B.hinge_x_mm < 10")
+set_tests_properties("deck: parkes tip deflection near rigid-plastic and growing with V0^2"
+  PROPERTIES FIXTURES_REQUIRED "parkes_5;parkes_10")
