@@ -19,3 +19,6 @@ endif()
 
 # Deck-level regression tests (run the executable on decks).
 include(${CMAKE_CURRENT_SOURCE_DIR}/regression/decks.cmake OPTIONAL)
+
+# The accuracy-against-cost study, --quick (tools/study.py).
+include(${CMAKE_CURRENT_SOURCE_DIR}/regression/study.cmake)

@@ -5,7 +5,10 @@ with the three kinetic-energy histories.
 
   python3 tools/rods_compare.py [--exe build/sphlua] [--out results/rods] [name=value ...]
 
-Extra name=value arguments are passed to every run (e.g. n=400 alpha=2)."""
+Extra name=value arguments are passed to every run (e.g. n=400 alpha=2).
+tools/study.py supersedes it (P1 over four resolutions and every option, with
+errors, costs and convergence orders: results/study/P1); this script stays for
+the single-resolution table and plot in results/rods/."""
 import argparse
 import csv
 import json

@@ -1,0 +1,178 @@
+"""Plans the runs of a problem and runs the missing ones.
+
+A run is a set of deck parameters; its directory name is made of them, and a
+run is skipped when its directory holds a summary.json with the same
+parameters (and study_run.json, the CPU time the study measured), so a study
+re-run after a change only runs what is missing."""
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+
+from .problems import OPTIONS, OPTIONAL_PARAMS, COMMON_AXES
+
+
+@dataclass
+class Run:
+    problem: str
+    option: str                  # option key
+    variant: dict                # axis parameters that differ from the base run
+    res: object                  # value of the resolution parameter
+    params: dict                 # every parameter passed on the command line
+    dir: str
+    summary: dict = None
+    cpu_s: float = None
+    returncode: int = None
+    cached: bool = False
+
+    @property
+    def variant_text(self):
+        return ", ".join(f"{k}={v}" for k, v in sorted(self.variant.items()))
+
+
+def deck_params(exe, deck):
+    """The parameters a deck declares, from sphlua's refusal of an unknown one
+    (the only place the CLI lists them); nothing runs."""
+    r = subprocess.run([exe, deck, "study_probe_param=1", "--dry-run", "--out", os.devnull],
+                       capture_output=True, text=True)
+    m = re.search(r"known: ([^)]*)\)", r.stdout + r.stderr)
+    if not m:
+        raise RuntimeError(f"cannot read the parameters of {deck}:\n{r.stdout}{r.stderr}")
+    return set(x.strip() for x in m.group(1).split(","))
+
+
+def fmt_value(v):
+    return repr(v) if isinstance(v, float) else str(v)
+
+
+def run_name(params):
+    return "_".join(f"{k}-{params[k]}" for k in sorted(params))
+
+
+def plan(problem, exe, deck_path, out, quick, log):
+    """Every run of the problem's grid that the deck supports."""
+    known = deck_params(exe, deck_path)
+    if problem.res_param not in known:
+        log(f"{problem.key}: {problem.deck} has no parameter '{problem.res_param}': skipped")
+        return []
+    resolutions = problem.quick if quick else problem.full
+    fixed = dict(problem.fixed)
+    if quick:
+        fixed.update(problem.quick_fixed)
+    fixed = {k: v for k, v in fixed.items() if k in known}
+    option_keys = problem.quick_options if (quick and problem.quick_options) else problem.options
+    options = []
+    for key, _, params in OPTIONS:
+        if key not in option_keys:
+            continue
+        missing = [p for p in params if p not in known and p not in OPTIONAL_PARAMS]
+        if missing:
+            log(f"{problem.key}: option '{key}' skipped: {problem.deck} has no parameter {', '.join(missing)}")
+            continue
+        options.append((key, {k: v for k, v in params.items() if k in known}))
+    axes = []
+    for ax in COMMON_AXES + problem.axes:
+        if ax.param not in known:
+            continue
+        if quick and not ax.quick:
+            continue
+        axes.append(ax)
+    runs = []
+    for res in resolutions:
+        for key, oparams in options:
+            allowed = problem.option_res.get(key)
+            if allowed is not None and res not in allowed:
+                continue
+            variants = [{}]
+            for ax in axes:
+                if ax.options is not None and key not in ax.options:
+                    continue
+                if ax.res is not None and res not in ax.res:
+                    continue
+                variants += [{ax.param: fmt_value(v)} for v in ax.values[1:]]
+            for var in variants:
+                params = {**fixed, **oparams, **var, problem.res_param: fmt_value(res)}
+                d = os.path.join(out, problem.key, "runs", run_name({problem.res_param: params[problem.res_param],
+                                                                    **oparams, **var}))
+                runs.append(Run(problem.key, key, var, res, params, d))
+    return runs
+
+
+def same_params(summary, params):
+    got = summary.get("parameters", {})
+    for k, v in params.items():
+        if k not in got:
+            return False
+        g = got[k]
+        if isinstance(g, bool):
+            if str(g).lower() != v.lower():
+                return False
+        elif isinstance(g, (int, float)):
+            try:
+                if abs(float(g) - float(v)) > 1e-12 * max(1.0, abs(float(g))):
+                    return False
+            except ValueError:
+                return False
+        elif str(g) != v:
+            return False
+    return True
+
+
+def load_cached(run):
+    try:
+        with open(os.path.join(run.dir, "summary.json")) as f:
+            s = json.load(f)
+        with open(os.path.join(run.dir, "study_run.json")) as f:
+            meta = json.load(f)
+    except (OSError, ValueError):
+        return False
+    if not same_params(s, run.params):
+        return False
+    run.summary, run.cpu_s, run.returncode, run.cached = s, meta.get("cpu_s"), meta.get("returncode"), True
+    return True
+
+
+def command(exe, deck_path, run):
+    return [exe, deck_path, *(f"{k}={v}" for k, v in sorted(run.params.items())), "--out", run.dir]
+
+
+def execute(exe, deck_path, run, log):
+    os.makedirs(run.dir, exist_ok=True)
+    for stale in ("summary.json", "study_run.json"):
+        if os.path.exists(os.path.join(run.dir, stale)):
+            os.remove(os.path.join(run.dir, stale))
+    cmd = command(exe, deck_path, run)
+    t0 = time.time()
+    with open(os.path.join(run.dir, "stdout.txt"), "w") as so:
+        proc = subprocess.Popen(cmd, stdout=so, stderr=subprocess.STDOUT)
+        # wait4 gives this child's own CPU time: wall times on a shared machine
+        # are inflated by the load, CPU time much less so
+        _, status, ru = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+    run.returncode = proc.returncode
+    run.cpu_s = ru.ru_utime + ru.ru_stime
+    with open(os.path.join(run.dir, "study_run.json"), "w") as f:
+        json.dump({"cpu_s": run.cpu_s, "returncode": run.returncode, "elapsed_s": time.time() - t0,
+                   "command": " ".join(cmd)}, f, indent=1)
+    try:
+        with open(os.path.join(run.dir, "summary.json")) as f:
+            run.summary = json.load(f)
+    except (OSError, ValueError):
+        run.summary = None
+    state = "ok" if run.returncode == 0 else f"exit {run.returncode}"
+    log(f"  ran {os.path.basename(run.dir)}: {state}, {run.cpu_s:.1f} s CPU")
+
+
+def run_all(exe, deck_path, runs, jobs, force, log):
+    todo = [r for r in runs if force or not load_cached(r)]
+    log(f"  {len(runs) - len(todo)} cached, {len(todo)} to run")
+    if jobs <= 1:
+        for r in todo:
+            execute(exe, deck_path, r, log)
+    else:
+        with ThreadPoolExecutor(jobs) as pool:
+            list(pool.map(lambda r: execute(exe, deck_path, r, log), todo))
