@@ -32,7 +32,8 @@ def peer_row(problem, peer, summary, source):
             "wall_s": summary.get("wall_time_s"), "cpu_s": summary.get("cpu_time_s"),
             "steps": summary.get("steps"), "particles": summary.get("particles"),
             "status": summary.get("status"), "command": summary.get("command", ""),
-            "metrics": m, "load_average": summary.get("load_average")}
+            "metrics": m, "load_average": summary.get("load_average"),
+            "t_final": summary.get("t_final") or summary.get("parameters", {}).get("tf")}
 
 
 def rows(problem, out, mode, quick, log):

@@ -32,13 +32,13 @@ def pareto_plot(path, problem, rows, peers):
                     xytext=(3, 3), textcoords="offset points", color="0.35")
         pts.append((r["cpu_s"], r["error"]))
     for p in peers:
-        if finite(p.get("error")) and p["error"] > 0 and finite(p.get("cpu_s")):
-            ax.scatter(p["cpu_s"], p["error"], color="k", marker="*", s=130, zorder=4,
-                       label=None if "PySPH" in seen else "PySPH (peer)")
+        if finite(p.get("error")) and p["error"] > 0 and finite(p.get("cpu_scaled")):
+            ax.scatter(p["cpu_scaled"], p["error"], color="k", marker="*", s=130, zorder=4,
+                       label=None if "PySPH" in seen else "PySPH (peer), CPU scaled to the same simulated time")
             seen.add("PySPH")
-            ax.annotate(res_text(problem, p["res"]).replace("dx = ", ""), (p["cpu_s"], p["error"]), fontsize=6,
+            ax.annotate(res_text(problem, p["res"]).replace("dx = ", ""), (p["cpu_scaled"], p["error"]), fontsize=6,
                         xytext=(4, -8), textcoords="offset points")
-            pts.append((p["cpu_s"], p["error"]))
+            pts.append((p["cpu_scaled"], p["error"]))
     if pts:
         front = [pts[i] for i in pareto(pts)]
         # staircase: each front point holds until the next, cheaper-but-worse one

@@ -99,7 +99,7 @@ PROBLEMS = [
     ),
     Problem(
         key="P2", deck="plate.lua", title="P2 oscillating plate (2-D)",
-        res_param="dx", full=[0.004, 0.002], quick=[0.004],
+        res_param="dx", full=[0.004, 0.002, 0.001], quick=[0.004],
         dx=lambda v, p: float(v),
         quantity="period_s", reference="metric:period_exact_s",
         reference_text="analytic: thin-plate period T = 0.2541 s",
@@ -109,12 +109,14 @@ PROBLEMS = [
                  if "amplitude_first_m" in m else None},
         axes=[Axis("kernel", ["cubic-spline", "wendland-c2"], options=["av", "sr"], res=[0.004])],
         quick_options=["av", "sr"],
-        history=("tip_y", "tip displacement [m]", False), pick_res=0.002,
+        option_res={k: [0.004, 0.002] for k in ("noav", "shepard", "cons")},   # 1 mm: ~10 CPU min a run
+        history=("tip_y", "tip displacement [m]", False), history_res=0.002, pick_res=0.002,
         peers=[Peer("pysph_dx4mm", "plate", ["--dx", "0.004", "--dt", "2e-5"], 0.004),
                Peer("pysph_dx2mm", "plate", [], 0.002)],
         peer_quantity="period",
         peer_note="PySPH: EPEC integrator, dt = 2e-5 s (dx = 4 mm) and 1e-5 s (2 mm) fixed, 1.0 s simulated "
-                  "(about 3.5 periods) against sphlua's 1.2 periods: its cost is per 1.0 s, not per 1.2 periods.",
+                  "(about 3.5 periods) against sphlua's 1.2 periods; its period is the mean of its three cycles (the first "
+                  "alone: 0.2891 s at dx = 2 mm, error 0.138, tools/pysph/README.md).",
         note="amplitude_err: first tip amplitude against the first-mode v_tip / omega = 0.1154 m (AV damping "
              "shows here). Runs cover 1.2 periods (the period is the first cycle).",
     ),

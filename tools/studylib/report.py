@@ -64,7 +64,7 @@ def build_rows(problem, runs):
                "psps_wall": s.get("particle_steps_per_second"),
                "psps_cpu": (s["particles"] * s["steps"] / r.cpu_s) if ok and r.cpu_s else None,
                "pairs_per_s": s.get("pair_interactions_per_second"),
-               "metrics": m, "passes": passes, "quantity": m.get(problem.quantity) if ok else None,
+               "metrics": m, "passes": passes, "metrics_t_final": s.get("t_final") if ok else None, "quantity": m.get(problem.quantity) if ok else None,
                "dir": r.dir, "params": r.params, "cached": r.cached,
                "correction_share": (passes.get("correction", 0.0) / wall) if ok and wall else None}
         rows.append(row)
@@ -134,7 +134,14 @@ def pareto(points):
 
 
 def peer_errors(problem, peers, rows):
+    """The peer's error against the same reference, and its CPU time scaled to
+    sphlua's simulated time (the peer runs may cover a longer time)."""
+    t_ours = sorted(r["metrics_t_final"] for r in rows if finite(r.get("metrics_t_final")))
+    t_ours = t_ours[len(t_ours) // 2] if t_ours else None
     for p in peers:
+        tf = p.get("t_final")
+        p["cpu_scaled"] = p["cpu_s"] * t_ours / tf if finite(p.get("cpu_s")) and finite(tf) and t_ours else p.get("cpu_s")
+        p["t_ours"] = t_ours
         ref = None
         if isinstance(problem.reference, (int, float)):
             ref = float(problem.reference)
@@ -151,14 +158,17 @@ def matched_accuracy(rows, peers):
     accurate, and the CPU-time ratio."""
     out = []
     for p in peers:
-        if not finite(p.get("error")) or not finite(p.get("cpu_s")):
+        if not finite(p.get("error")) or not finite(p.get("cpu_scaled")):
             continue
+        same = next((r for r in rows if r["res"] == p["res"] and r["option"] == "av" and not r["variant"]
+                     and r["ok"] and finite(r["cpu_s"])), None)
+        entry = {"peer": p, "run": None, "same": same,
+                 "same_ratio": p["cpu_scaled"] / same["cpu_s"] if same else None}
         better = [r for r in rows if finite(r["error"]) and r["error"] <= p["error"] and finite(r["cpu_s"])]
-        if not better:
-            out.append({"peer": p, "run": None})
-            continue
-        r = min(better, key=lambda x: x["cpu_s"])
-        out.append({"peer": p, "run": r, "ratio": p["cpu_s"] / r["cpu_s"]})
+        if better:
+            entry["run"] = min(better, key=lambda x: x["cpu_s"])
+            entry["ratio"] = p["cpu_scaled"] / entry["run"]["cpu_s"]
+        out.append(entry)
     return out
 
 
@@ -281,22 +291,32 @@ def write_table(path, problem, rows, conv, peers, matched, cmp, quick):
                                   for k in passes) + " |")
     if peers:
         L += ["", "## Peer rows (PySPH)", "", problem.peer_note, "",
-              f"| run | source | resolution | particles | steps | {problem.peer_quantity} | error | CPU [s] | wall [s] | "
-              "p-steps/CPU s | status | command |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+              "CPU scaled = the peer's CPU time x sphlua's simulated time / the peer's (its cost for the same "
+              "simulated time, assuming a constant rate); the plot and the matched-accuracy ratios use it.", "",
+              f"| run | source | resolution | particles | steps | simulated [s] | {problem.peer_quantity} | error | CPU [s] | "
+              "CPU scaled [s] | wall [s] | p-steps/CPU s | status | command |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for p in peers:
             L.append(f"| {p['name']} | {p['source']} | {res_text(problem, p['res'])} | {g(p['particles'])} | "
-                     f"{g(p['steps'])} | {g(p['quantity'])} | {g(p['error'], 3) if p['error'] is not None else 'n/a (no common reference)'} | "
-                     f"{g(p['cpu_s'], 4)} | {g(p['wall_s'], 4)} | {g(p['psps_cpu'], 3)} | {p['status']} | `{p['command']}` |")
+                     f"{g(p['steps'])} | {g(p.get('t_final'), 3)} | {g(p['quantity'])} | "
+                     f"{g(p['error'], 3) if p['error'] is not None else 'n/a (no common reference)'} | "
+                     f"{g(p['cpu_s'], 4)} | {g(p['cpu_scaled'], 4)} | {g(p['wall_s'], 4)} | {g(p['psps_cpu'], 3)} | {p['status']} | `{p['command']}` |")
         for mt in matched:
             p = mt["peer"]
             if mt["run"] is None:
                 L.append(f"\nNo sphlua run here is as accurate as {p['name']} (error {g(p['error'], 3)}).")
             else:
                 r = mt["run"]
-                L.append(f"\nMatched accuracy: {p['name']} reaches error {g(p['error'], 3)} in {g(p['cpu_s'], 4)} CPU s; "
+                L.append(f"\nMatched accuracy: {p['name']} reaches error {g(p['error'], 3)} in {g(p['cpu_scaled'], 4)} CPU s "
+                         f"(scaled to {g(p['t_ours'], 3)} s simulated); "
                          f"the cheapest sphlua run at least as accurate is {r['option_label']}"
                          f"{' (' + r['variant'] + ')' if r['variant'] else ''} at {res_text(problem, r['res'])}: "
                          f"error {g(r['error'], 3)} in {g(r['cpu_s'], 3)} CPU s, **{mt['ratio']:.0f} x less CPU time**.")
+            if mt["same"]:
+                sm = mt["same"]
+                L.append(f"Same resolution, AV alone (PySPH's dissipation): sphlua error {g(sm['error'], 3)} in "
+                         f"{g(sm['cpu_s'], 3)} CPU s against the peer's {g(p['error'], 3)} in {g(p['cpu_scaled'], 4)} s "
+                         f"(x {mt['same_ratio']:.1f} CPU).")
     elif problem.peers:
         L += ["", "## Peer rows (PySPH)", "", "None in this study run (`--no-peer`, or no peer summary available)."]
     L.append("")

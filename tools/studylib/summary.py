@@ -75,9 +75,17 @@ def facts(r):
                        + (f" ({c['note']})" if c["note"] else "") + ".")
     for m in r["matched"]:
         if m["run"] is not None:
-            out.append(f"PySPH {m['peer']['name']}: error {g(m['peer']['error'], 3)} in {g(m['peer']['cpu_s'], 4)} CPU s; "
+            out.append(f"PySPH {m['peer']['name']}: error {g(m['peer']['error'], 3)} in {g(m['peer']['cpu_scaled'], 4)} CPU s "
+                       "(scaled to the same simulated time); "
                        f"sphlua {m['run']['option_label']} at {res_text(p, m['run']['res'])} is at least as accurate "
                        f"({g(m['run']['error'], 3)}) in {g(m['run']['cpu_s'], 3)} s: {m['ratio']:.0f} x less CPU.")
+        if m["same"] is not None:
+            sm = m["same"]
+            out.append(f"PySPH {m['peer']['name']} against sphlua AV alone at the same resolution: "
+                       f"{p.quantity} {g(m['peer']['quantity'])} against {g(sm['quantity'])}, error "
+                       f"{g(m['peer']['error'], 3)} against {g(sm['error'], 3)}, "
+                       f"CPU {g(m['peer']['cpu_scaled'], 4)} s (scaled) against {g(sm['cpu_s'], 3)} s "
+                       f"(x {m['same_ratio']:.1f}).")
     failed = [x for x in rows if not x["ok"]]
     if failed:
         out.append("Failed runs: " + "; ".join(f"{x['option_label']} {res_text(p, x['res'])} ({x['status']})"
