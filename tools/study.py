@@ -85,6 +85,7 @@ def main(argv=None):
     pysph = peerlib.have_pysph() if peer_mode != "none" else None
     summary.write_index(out, results, skipped, a, pysph, peer_mode)
     summary.write_summary(out, results, a.quick)
+    summary.write_options(out, results)
     log(f"wrote {out}/README.md and {out}/summary.md")
     return 0
 

@@ -109,7 +109,7 @@ PROBLEMS = [
                  if "amplitude_first_m" in m else None},
         axes=[Axis("kernel", ["cubic-spline", "wendland-c2"], options=["av", "sr"], res=[0.004])],
         quick_options=["av", "sr"],
-        option_res={k: [0.004, 0.002] for k in ("noav", "shepard", "cons")},   # 1 mm: ~10 CPU min a run
+        option_res={k: [0.004, 0.002] for k in ("noav", "sr", "shepard", "cons")},  # 1 mm: ~10 CPU min a run
         history=("tip_y", "tip displacement [m]", False), history_res=0.002, pick_res=0.002,
         peers=[Peer("pysph_dx4mm", "plate", ["--dx", "0.004", "--dt", "2e-5"], 0.004),
                Peer("pysph_dx2mm", "plate", [], 0.002)],

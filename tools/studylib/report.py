@@ -90,16 +90,32 @@ def build_rows(problem, runs):
     return rows
 
 
+def three_solution_order(rs):
+    """Observed order from the three finest solutions q1 (coarse), q2, q3 at a
+    constant refinement ratio: p = log(|q1 - q2| / |q2 - q3|) / log(ratio),
+    which needs no reference; None when the ratios differ or q stalls."""
+    good = sorted([r for r in rs if r["ok"] and finite(r["quantity"])], key=lambda r: -r["dx"])[-3:]
+    if len(good) < 3:
+        return None
+    (d1, q1), (d2, q2), (d3, q3) = [(r["dx"], r["quantity"]) for r in good]
+    ratio = d1 / d2
+    if abs(d2 / d3 / ratio - 1) > 0.02 or q2 == q3 or q1 == q2:
+        return None
+    return math.log(abs(q1 - q2) / abs(q2 - q3)) / math.log(ratio)
+
+
 def convergence(rows):
     """Observed order per (option, variant): least-squares slope of log error
-    against log dx, with the local orders between successive resolutions."""
+    against log dx, with the local orders between successive resolutions, and
+    the three-solution order that needs no reference."""
     out = []
     series = {}
     for r in rows:
         series.setdefault((r["option"], r["variant"]), []).append(r)
     for (opt, var), rs in sorted(series.items(), key=lambda kv: (OPTION_ORDER[kv[0][0]], kv[0][1])):
         pts = sorted([(r["dx"], r["error"]) for r in rs if finite(r["error"]) and r["error"] > 0], reverse=True)
-        entry = {"option": opt, "variant": var, "points": pts, "order": None, "local": [], "note": ""}
+        entry = {"option": opt, "variant": var, "points": pts, "order": None, "local": [], "note": "",
+                 "p3": three_solution_order(rs)}
         if len(pts) < 2:
             entry["note"] = "fewer than two resolutions with a non-zero error"
             out.append(entry)
@@ -262,12 +278,16 @@ def write_table(path, problem, rows, conv, peers, matched, cmp, quick):
           "Slope of log(error) against log(dx) (least squares), and the local orders between successive "
           "resolutions." + (" The reference is the finest run of the same option, which has no error of its "
                             "own here: these orders say how fast the option settles, not that it converges to "
-                            "the right answer." if problem.reference is None else ""), "",
-          "| option | variant | dx [mm] : error | order | local orders | caveat |", "|---|---|---|---|---|---|"]
+                            "the right answer, and they over-state the order when the finest run is itself far "
+                            "from converged (the three-solution order does not)." if problem.reference is None else ""), "",
+          "The three-solution order (last column) compares the three finest runs of an option with no "
+          "reference: p = log(|q1 - q2| / |q2 - q3|) / log(dx1 / dx2).", "",
+          "| option | variant | dx [mm] : error | order | local orders | caveat | three-solution order |",
+          "|---|---|---|---|---|---|---|"]
     for c in conv:
         pts = ", ".join(f"{d * 1e3:.3g} : {e:.3g}" for d, e in c["points"]) or "-"
         L.append(f"| {OPTION_LABEL[c['option']]} | {c['variant'] or '-'} | {pts} | {g(c['order'], 3)} | "
-                 f"{', '.join(f'{x:.2f}' for x in c['local']) or '-'} | {c['note'] or '-'} |")
+                 f"{', '.join(f'{x:.2f}' for x in c['local']) or '-'} | {c['note'] or '-'} | {g(c['p3'], 3)} |")
     if cmp:
         L += ["", "## Each option against AV alone", "",
               "Ratios over the AV-alone run at the same resolution (error ratio < 1: more accurate).", "",

@@ -5,7 +5,7 @@ import os
 import re
 import time
 
-from .problems import OPTION_LABEL
+from .problems import OPTION_LABEL, OPTIONS
 from .report import finite, g, res_text
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -14,7 +14,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 def write_index(out, results, skipped, args, pysph, peer_mode):
     L = ["# Accuracy against cost: the study", "",
          f"Made by `tools/study.py{' --quick' if args.quick else ''}` on {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}. "
-         "Advice and headline figures: [summary.md](summary.md).", ""]
+         "Advice and headline figures: [summary.md](summary.md); every option at the resolution a user would "
+         "pick, across problems: [options.md](options.md).", ""]
     if peer_mode == "none":
         L.append("Peer rows: left out (`--no-peer`).")
     elif pysph is False:
@@ -72,7 +73,8 @@ def facts(r):
     for c in r["conv"]:
         if c["option"] in ("av", "sr") and not c["variant"] and c["order"] is not None:
             out.append(f"Observed order, {OPTION_LABEL[c['option']]}: {c['order']:.2f}"
-                       + (f" ({c['note']})" if c["note"] else "") + ".")
+                       + (f" ({c['note']})" if c["note"] else "")
+                       + (f"; from the three finest solutions: {c['p3']:.2f}" if c["p3"] is not None else "") + ".")
     for m in r["matched"]:
         if m["run"] is not None:
             out.append(f"PySPH {m['peer']['name']}: error {g(m['peer']['error'], 3)} in {g(m['peer']['cpu_scaled'], 4)} CPU s "
@@ -111,3 +113,34 @@ def write_summary(out, results, quick):
         L.append("")
     with open(os.path.join(out, "summary.md"), "w") as f:
         f.write("\n".join(L))
+
+
+def write_options(out, results):
+    """One table across problems: each option's error and CPU time at the
+    resolution a user would pick (the problem's pick_res), base variants."""
+    cols = []
+    for r in results:
+        p = r["problem"]
+        ress = {x["res"] for x in r["rows"]}
+        pick = p.pick_res if p.pick_res in ress else max(r["rows"], key=lambda x: -x["dx"])["res"]
+        cols.append((p, pick, {x["option"]: x for x in r["rows"] if x["res"] == pick and not x["variant"]}))
+    L = ["| option | " + " | ".join(f"{p.key}, {res_text(p, pick)}: error (value), CPU" for p, pick, _ in cols) + " |",
+         "|---|" + "---|" * len(cols)]
+    for key, label, _ in OPTIONS:
+        cells = []
+        for p, pick, by in cols:
+            x = by.get(key)
+            if x is None:
+                cells.append("-")
+            elif not x["ok"]:
+                cells.append("fails")
+            else:
+                e = "ref." if x.get("is_reference") else g(x["error"], 2)
+                cells.append(f"{e} ({g(x['quantity'], 3)}), {g(x['cpu_s'], 2)} s")
+        if any(c != "-" for c in cells):
+            L.append(f"| {label} | " + " | ".join(cells) + " |")
+    L += ["", "Error: " + "; ".join(f"{p.key} `{p.quantity}` against {p.reference_text.split(':')[0]}"
+                                   for p, _, _ in cols) + "; the value in brackets. ref.: the "
+          "finest run of the option is at this resolution (no error of its own)."]
+    with open(os.path.join(out, "options.md"), "w") as f:
+        f.write("\n".join(L) + "\n")
