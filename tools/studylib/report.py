@@ -69,6 +69,7 @@ def build_rows(problem, runs):
                "correction_share": (passes.get("correction", 0.0) / wall) if ok and wall else None}
         rows.append(row)
     # references
+    finest_dx = min((r["dx"] for r in rows if r["ok"]), default=0.0)
     by_series = {}
     for row in rows:
         by_series.setdefault((row["option"], row["variant"]), []).append(row)
@@ -79,11 +80,18 @@ def build_rows(problem, runs):
         elif isinstance(problem.reference, str) and problem.reference.startswith("metric:"):
             ref, kind = row["metrics"].get(problem.reference[7:]), "analytic"
         else:
+            # Only a series that reaches the study's finest resolution has a
+            # reference comparable with the others' (an error against a coarser
+            # run would look small because that reference is poor).
+            kind = "finest run"
             good = [x for x in by_series[(row["option"], row["variant"])] if x["ok"] and finite(x["quantity"])]
             if good:
                 finest = min(good, key=lambda x: x["dx"])
-                ref, kind = finest["quantity"], "finest run"
-                row["is_reference"] = finest is row
+                if finest["dx"] <= finest_dx * (1 + 1e-9):
+                    ref = finest["quantity"]
+                    row["is_reference"] = finest is row
+                else:
+                    row["no_reference"] = True
         row["reference"], row["reference_kind"] = ref, kind
         row["error"] = None if row.get("is_reference") else (error_of(problem, row["quantity"], ref) if row["ok"] else None)
     rows.sort(key=lambda x: (-x["dx"], OPTION_ORDER[x["option"]], x["variant"]))
@@ -265,7 +273,7 @@ def write_table(path, problem, rows, conv, peers, matched, cmp, quick):
     L.append("| " + " | ".join(head) + " |")
     L.append("|" + "---|" * len(head))
     for r in rows:
-        err = "reference" if r.get("is_reference") else g(r["error"], 3)
+        err = "reference" if r.get("is_reference") else ("no finest run" if r.get("no_reference") else g(r["error"], 3))
         if not r["ok"]:
             err = "failed: " + r["status"].replace("|", "/")
         L.append("| " + " | ".join([r["option_label"], r["variant"] or "-", res_text(problem, r["res"]),
@@ -274,6 +282,9 @@ def write_table(path, problem, rows, conv, peers, matched, cmp, quick):
                                    + [err, g(r["cpu_s"], 3), g(r["wall_s"], 3), g(r["psps_cpu"], 3),
                                       pct(r["correction_share"]),
                                       f"`{command_text(problem, r)}`"]) + " |")
+    if any(r.get("no_reference") for r in rows):
+        L += ["", "no finest run: this option or variant was not run at the finest resolution, so it has no "
+              "reference comparable with the others' and no error."]
     L += ["", "## Observed convergence order", "",
           "Slope of log(error) against log(dx) (least squares), and the local orders between successive "
           "resolutions." + (" The reference is the finest run of the same option, which has no error of its "
@@ -290,14 +301,17 @@ def write_table(path, problem, rows, conv, peers, matched, cmp, quick):
                  f"{', '.join(f'{x:.2f}' for x in c['local']) or '-'} | {c['note'] or '-'} | {g(c['p3'], 3)} |")
     if cmp:
         L += ["", "## Each option against AV alone", "",
-              "Ratios over the AV-alone run at the same resolution (error ratio < 1: more accurate).", "",
-              "| resolution | option | error | AV error | error ratio | CPU ratio | steps ratio | correction pass share |",
-              "|---|---|---|---|---|---|---|---|"]
+              "Ratios over the AV-alone run at the same resolution (error ratio < 1: more accurate). "
+              "Removed / pass = the fraction of AV's error the option removes (1 - error ratio) over the "
+              "fraction of the wall time its correction pass takes: what each per cent of time in the pass buys.", "",
+              "| resolution | option | error | AV error | error ratio | CPU ratio | steps ratio | correction pass share | removed / pass |",
+              "|---|---|---|---|---|---|---|---|---|"]
         for c in cmp:
             L.append(f"| {res_text(problem, c['res'])} | {OPTION_LABEL[c['option']]} | {g(c['error'], 3)} | "
                      f"{g(c['av_error'], 3)} | {g(c['error_ratio'], 3)} | {g(c['cpu_ratio'], 3)} | "
                      f"{g(c['steps_ratio'], 3)} | "
-                     f"{pct(c['correction_share'])} |")
+                     f"{pct(c['correction_share'])} | "
+                     f"{g((1 - c['error_ratio']) / c['correction_share'], 3) if finite(c['error_ratio']) and finite(c['correction_share']) and c['correction_share'] > 0 else '-'} |")
     pick = problem.pick_res if problem.pick_res in {r["res"] for r in rows} else (rows[-1]["res"] if rows else None)
     at = [r for r in rows if r["res"] == pick and r["ok"]]
     if at:
