@@ -107,8 +107,8 @@ def three_solution_order(rs):
         return None
     (d1, q1), (d2, q2), (d3, q3) = [(r["dx"], r["quantity"]) for r in good]
     ratio = d1 / d2
-    if abs(d2 / d3 / ratio - 1) > 0.02 or q2 == q3 or q1 == q2:
-        return None
+    if abs(d2 / d3 / ratio - 1) > 0.02 or q2 == q3 or q1 == q2 or (q1 - q2) * (q2 - q3) < 0:
+        return None  # uneven ratios, a stall, or an oscillation: no order
     return math.log(abs(q1 - q2) / abs(q2 - q3)) / math.log(ratio)
 
 
@@ -123,7 +123,8 @@ def convergence(rows):
     for (opt, var), rs in sorted(series.items(), key=lambda kv: (OPTION_ORDER[kv[0][0]], kv[0][1])):
         pts = sorted([(r["dx"], r["error"]) for r in rs if finite(r["error"]) and r["error"] > 0], reverse=True)
         entry = {"option": opt, "variant": var, "points": pts, "order": None, "local": [], "note": "",
-                 "p3": three_solution_order(rs)}
+                 # with an analytic reference the error itself gives the order
+                 "p3": None if any(r["reference_kind"] == "analytic" for r in rs) else three_solution_order(rs)}
         if len(pts) < 2:
             entry["note"] = "fewer than two resolutions with a non-zero error"
             out.append(entry)
@@ -291,8 +292,9 @@ def write_table(path, problem, rows, conv, peers, matched, cmp, quick):
                             "own here: these orders say how fast the option settles, not that it converges to "
                             "the right answer, and they over-state the order when the finest run is itself far "
                             "from converged (the three-solution order does not)." if problem.reference is None else ""), "",
-          "The three-solution order (last column) compares the three finest runs of an option with no "
-          "reference: p = log(|q1 - q2| / |q2 - q3|) / log(dx1 / dx2).", "",
+          "The three-solution order (last column, problems without an analytic value) compares the three "
+          "finest runs of an option: p = log(|q1 - q2| / |q2 - q3|) / log(dx1 / dx2), none when the "
+          "differences change sign.", "",
           "| option | variant | dx [mm] : error | order | local orders | caveat | three-solution order |",
           "|---|---|---|---|---|---|---|"]
     for c in conv:
