@@ -69,7 +69,7 @@ class Problem:
     options: list = field(default_factory=lambda: [k for k, _, _ in OPTIONS])
     axes: list = field(default_factory=list)
     quick_options: Optional[list] = None          # --quick: only these options
-    option_res: dict = field(default_factory=dict)  # option -> resolutions it runs at (default all)
+    option_res: dict = field(default_factory=dict)  # option -> full-grid resolutions it runs at (default all)
     history: Optional[tuple] = None               # (series, y label, normalise by first value)
     history_res: object = None                    # resolution of the history plot (default finest)
     pick_res: object = None                       # "the resolution a user would pick"
@@ -99,7 +99,7 @@ PROBLEMS = [
     ),
     Problem(
         key="P2", deck="plate.lua", title="P2 oscillating plate (2-D)",
-        res_param="dx", full=[0.004, 0.002, 0.001], quick=[0.004],
+        res_param="dx", full=[0.004, 0.002, 0.001], quick=[0.005],  # quick: PySPH's quick dx
         dx=lambda v, p: float(v),
         quantity="period_s", reference="metric:period_exact_s",
         reference_text="analytic: thin-plate period T = 0.2541 s",

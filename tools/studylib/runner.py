@@ -84,7 +84,7 @@ def plan(problem, exe, deck_path, out, quick, log):
     runs = []
     for res in resolutions:
         for key, oparams in options:
-            allowed = problem.option_res.get(key)
+            allowed = None if quick else problem.option_res.get(key)  # a thinning of the full grid
             if allowed is not None and res not in allowed:
                 continue
             variants = [{}]
