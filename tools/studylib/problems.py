@@ -81,7 +81,8 @@ class Problem:
 
 # Axes every problem gets when its deck declares the parameter.
 COMMON_AXES = [
-    Axis("integrator", ["leapfrog", "pc"], options=["av", "sr"], quick=True),
+    # the predictor-corrector costs two force evaluations a step: in --quick only where cheap (P1)
+    Axis("integrator", ["leapfrog", "predictor-corrector"], options=["av", "sr"], quick=False),
 ]
 
 PROBLEMS = [
@@ -157,7 +158,6 @@ PROBLEMS = [
                   "(48.5 us), WendlandQuintic h = 2 dx, PEC, AV alpha = beta = 0.5, XSPH 0.5.",
         note="sphlua's face_width is the width of the first two particle rows; PySPH's is the whole bar's.",
     ),
-    # Decks the lead is adding: each entry runs as soon as its deck exists.
     Problem(
         key="P5", deck="taylor3d.lua", title="P5 Taylor bar, 3-D copper",
         res_param="dx", full=[0.0008, 0.0004], quick=[0.0008],
@@ -175,17 +175,17 @@ PROBLEMS = [
         quantity="tip_deflection_mm", reference=16.6,
         reference_text="rigid-perfectly-plastic theory: 16.6 mm (an upper bound; agreement within 30 % expected)",
         fixed={"snapshots": "1"},
-        columns=["tip_deflection_mm"],
-        options=["av", "sr", "cons", "mm97"], quick_options=["av", "sr"],
+        columns=["tip_deflection_mm", "tip_deflection_ratio", "max_deflection_mm", "elastic_amplitude_mm", "hinge_x_mm"],
+        options=["noav", "av", "sr", "cons", "mm97"], quick_options=["noav", "av"],
     ),
     Problem(
         key="P7", deck="hvi.lua", title="P7 high-velocity impact (2-D)",
         res_param="dx", full=[0.0004, 0.0002], quick=[0.0004],
         dx=lambda v, p: float(v),
-        quantity="energy_drift", reference=0.0, error_kind="abs",
+        quantity="energy_drift_max", reference=0.0, error_kind="abs",
         reference_text="total energy is conserved: error = |energy drift|",
         fixed={"snapshots": "1"},
-        columns=["stable", "energy_drift", "max_speed_ratio", "crater_depth_mm"],
+        columns=["stable", "energy_drift_max", "max_speed_ratio", "dt_ratio_min", "penetration_mm", "perforated"],
         options=["av", "sr", "cons", "mm97"], quick_options=["av", "sr"],
         peers=[Peer("pysph_quick_stiffened", "hvi", ["--quick", "--", "--as-shipped"], 0.0004)],
         peer_quantity="energy_drift",
