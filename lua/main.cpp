@@ -1,4 +1,4 @@
-// sphlua DECK.lua [name=value ...] [--out DIR] [--dry-run] [--progress]
+// sphlua DECK.lua [name=value ...] [--out DIR] [--dry-run] [--progress] [--steps N] [--threads N]
 //
 // Exit codes: 0 success; 1 a runtime error in the deck's Lua code (callbacks
 // included) or an internal error; 2 a usage, syntax or option error (nothing
@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "api/simulation.hpp"
+#include "parallel/threads.hpp"
 #include "deck_runner.hpp"
 #include "summary.hpp"
 
@@ -26,6 +27,8 @@ struct Arguments {
   std::string out;
   bool dry_run = false;
   bool progress = false;
+  long steps = 0;    // > 0: stop after this many steps (benchmarks)
+  int threads = 0;   // > 0: engine threads; 0: OMP_NUM_THREADS or all cores
 };
 
 // "v0=20" -> {"v0", "20"}; anything else is a usage error.
@@ -46,6 +49,8 @@ int run(const Arguments& args) {
   cfg.path = args.deck;
   cfg.dry_run = args.dry_run;
   cfg.progress = args.progress;
+  cfg.steps = args.steps;
+  if (args.threads > 0) sphlua::set_threads(args.threads);
   if (!split_assignments(args.assignments, cfg)) return 2;
   const fs::path out_dir = args.out.empty() ? fs::path("out") / fs::path(args.deck).stem() : fs::path(args.out);
   cfg.out_dir = out_dir.string();
@@ -98,6 +103,10 @@ int main(int argc, char** argv) {
   app.add_option("--out", args.out, "output directory (default: out/<deck name>)");
   app.add_flag("--dry-run", args.dry_run, "build the scene, print the pipeline and stop before running");
   app.add_flag("--progress", args.progress, "print a progress line during the run");
+  app.add_option("--steps", args.steps, "stop after N steps, whatever the deck's t_end or max_steps (benchmarks)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--threads", args.threads, "threads of the engine (default: OMP_NUM_THREADS, else all cores)")
+      ->check(CLI::PositiveNumber);
   app.set_version_flag("--version", std::string("sphlua ") + sphlua::version());
   try {
     app.parse(argc, argv);

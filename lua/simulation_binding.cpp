@@ -230,6 +230,11 @@ int sim_run(lua_State* L) {
   scene.output.dir = ctx.config.dry_run ? std::string() : ctx.config.out_dir;  // a dry run writes nothing
   scene.output.name = sim.name;
   scene.output.progress = scene.output.progress || ctx.config.progress;
+  if (ctx.config.steps > 0) {  // --steps: a fixed number of steps, whatever the deck's end time
+    scene.t_end = 0.0;
+    scene.max_steps = ctx.config.steps;
+    scene.max_steps_reason = "steps";
+  }
   try {
     sim.engine = Simulation::create(std::move(scene));
   } catch (const SceneError& e) {

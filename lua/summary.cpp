@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "parallel/threads.hpp"
+
 namespace sphlua::lua {
 
 namespace {
@@ -33,6 +35,7 @@ nlohmann::json summary_json(const DeckRecord& r) {
   j["wall_time_s"] = stats.wall_time_s;
   j["steps"] = stats.steps;
   j["particles"] = stats.particles;
+  j["threads"] = r.stats ? stats.threads : sphlua::threads();
   j["particle_steps_per_second"] = stats.particle_steps_per_second;
   j["pair_interactions_per_second"] = stats.pair_interactions_per_second;
   j["t_final"] = stats.t_final;
@@ -72,8 +75,9 @@ void print_summary(std::ostream& out, const DeckRecord& r) {
     const RunStats& s = *r.stats;
     out << fmt::format("   run         {} steps, {} particles, t = {:.6g} s, stopped by {}\n", s.steps, s.particles,
                        s.t_final, s.stop_reason.empty() ? "?" : s.stop_reason);
-    out << fmt::format("   speed       {:.3g} particle-steps/s, {:.3g} pair interactions/s, wall {:.3g} s\n",
-                       s.particle_steps_per_second, s.pair_interactions_per_second, s.wall_time_s);
+    out << fmt::format("   speed       {:.3g} particle-steps/s, {:.3g} pair interactions/s, wall {:.3g} s, {} thread{}\n",
+                       s.particle_steps_per_second, s.pair_interactions_per_second, s.wall_time_s, s.threads,
+                       s.threads == 1 ? "" : "s");
   } else if (r.run_attempted) {
     out << "   run         failed\n";
   }

@@ -5,7 +5,7 @@ include(Catch)
 file(GLOB SPHLUA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unit_tests ${SPHLUA_UNIT_TESTS})
 target_link_libraries(unit_tests PRIVATE sphlua_engine hdf5::hdf5 Catch2::Catch2)
-catch_discover_tests(unit_tests TEST_PREFIX "unit: ")
+catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 
 # Lua-layer tests (binding, option checking, decks end to end).
 file(GLOB SPHLUA_LUA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/*.cpp)
@@ -14,8 +14,16 @@ if(SPHLUA_LUA_TESTS)
   target_link_libraries(lua_tests PRIVATE sphlua_lua Catch2::Catch2)
   target_compile_definitions(lua_tests PRIVATE
     SPHLUA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPHLUA_EXE="$<TARGET_FILE:sphlua>")
-  catch_discover_tests(lua_tests TEST_PREFIX "lua: ")
+  catch_discover_tests(lua_tests TEST_PREFIX "lua: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()
 
 # Deck-level regression tests (run the executable on decks).
 include(${CMAKE_CURRENT_SOURCE_DIR}/regression/decks.cmake OPTIONAL)
+
+# ctest runs tests side by side (-j2): one engine thread each, so that they do
+# not oversubscribe the cores (OpenMP threads spin at barriers). The tests of
+# threading and of --threads set their own thread count.
+get_property(SPHLUA_DIR_TESTS DIRECTORY PROPERTY TESTS)
+if(SPHLUA_DIR_TESTS)
+  set_tests_properties(${SPHLUA_DIR_TESTS} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+endif()

@@ -140,11 +140,16 @@ struct SceneSpec {
   double dt = 0.0;        // > 0: fixed time step instead of CFL
   double t_end = 0.0;
   long max_steps = 0;     // 0: no limit
+  std::string max_steps_reason = "max_steps";  // the stop reason it reports ("steps" for --steps)
   Vec3 gravity{0, 0, 0};
   ViscositySpec viscosity;
   CorrectionSpec correction;
   ContactMode contact = ContactMode::CompressionOnly;
-  bool volume_continuity = false;  // continuity in the volume form (formulation.md 3)
+  bool volume_continuity = false;
+  // Verlet skin as a fraction of the kernel support: pair candidates reach
+  // (1 + skin) support h and are rebuilt when a particle has moved skin/2
+  // support h_min; 0 rebuilds every step (neighbors/pair_list.hpp).
+  double neighbour_skin = 0.2;  // continuity in the volume form (formulation.md 3)
   ArtificialStressSpec artificial_stress;
   XsphSpec xsph;
   std::vector<PlaneSpec> planes;

@@ -73,7 +73,8 @@ struct RunStats {
   double particle_steps_per_second = 0;
   double pair_interactions_per_second = 0;
   double t_final = 0;
-  std::string stop_reason;                  // "t_end", "max_steps", or a hook's reason
+  std::string stop_reason;                  // "t_end", "max_steps" ("steps" under --steps), or a hook's reason
+  int threads = 1;                          // engine threads of the run
   std::map<std::string, double> pass_time_s;
 };
 
