@@ -19,6 +19,7 @@
 #include "kernels/cubic_spline.hpp"
 #include "kernels/wendland_c2.hpp"
 #include "neighbors/neighbour_pass.hpp"
+#include "parallel/threads.hpp"
 #include "physics/artificial_stress.hpp"
 #include "physics/av_switch_pass.hpp"
 #include "physics/body_force_pass.hpp"
@@ -144,7 +145,8 @@ void Engine<D>::build_pipeline_with() {
   }, av, strength, art, contact));
   if (P_.fields.xsph) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps));
   if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::Rebuild));
-  pipe_.add(std::make_unique<NeighbourPass<D, K>>());
+  pairs_.skin = scene_.neighbour_skin;
+  pipe_.add(std::make_unique<NeighbourPass<D, K>>(scene_.neighbour_skin));
   pipe_.add(dispatch_bools([&]<bool S, bool C, bool Vol>() -> PassPtr {
     return std::make_unique<ContinuityPass<D, S, C, Vol>>(scene_.hdx);
   }, strength, contact, scene_.volume_continuity));
@@ -289,7 +291,9 @@ double Engine<D>::next_dt() const {
   const bool av = P_.fields.viscosity;
   const Real alpha = scene_.viscosity.alpha, beta = scene_.viscosity.beta;
   Real dt = std::numeric_limits<Real>::infinity();
-  for (std::size_t i = 0; i < P_.owned; ++i) {
+  const long n = static_cast<long>(P_.owned);
+#pragma omp parallel for schedule(static) reduction(min : dt) if (n > 4096)
+  for (long i = 0; i < n; ++i) {
     Real denom = P_.c[i] + P_.v[i].norm();
     if (av) denom += 1.2 * (alpha * P_.c[i] + beta * P_.mu_max[i]);
     dt = std::min(dt, scene_.cfl * P_.h[i] / denom);
@@ -301,7 +305,21 @@ double Engine<D>::next_dt() const {
 
 template <int D>
 void Engine<D>::check_state() const {
-  for (std::size_t i = 0; i < P_.owned; ++i) {
+  auto bad_field = [&](std::size_t i) -> const char* {
+    if (!P_.x[i].allFinite()) return "x";
+    if (!P_.v[i].allFinite()) return "v";
+    if (!std::isfinite(P_.rho[i]) || P_.rho[i] <= 0) return "rho";
+    if (!std::isfinite(P_.e[i])) return "e";
+    if (!std::isfinite(P_.p[i])) return "p";
+    return nullptr;
+  };
+  // the first bad particle, whatever the thread count
+  const long n = static_cast<long>(P_.owned);
+  long first = n;
+#pragma omp parallel for schedule(static) reduction(min : first) if (n > 4096)
+  for (long k = 0; k < n; ++k)
+    if (bad_field(static_cast<std::size_t>(k))) first = std::min(first, k);
+  for (std::size_t i = static_cast<std::size_t>(first); i < P_.owned; ++i) {
     const char* bad = nullptr;
     if (!P_.x[i].allFinite()) bad = "x";
     else if (!P_.v[i].allFinite()) bad = "v";
@@ -335,7 +353,7 @@ void Engine<D>::start() {
     add_time("output", seconds_since(t0));
   }
   integrator_.start(pipe_, *ctx_);
-  pair_evaluations_ += static_cast<long>(pairs_.pairs.size());
+  pair_evaluations_ += static_cast<long>(pairs_.size());
   dt_ = next_dt();
   dt_first_ = dt_;
   check_state();
@@ -349,7 +367,7 @@ void Engine<D>::one_step() {
   Real dt = dt_;
   if (scene_.t_end > 0 && t_ + dt > scene_.t_end) dt = scene_.t_end - t_;
   integrator_.step(pipe_, *ctx_, dt);
-  pair_evaluations_ += static_cast<long>(pairs_.pairs.size());
+  pair_evaluations_ += static_cast<long>(pairs_.size());
   t_ += dt;
   ++step_;
   const auto t1 = Clock::now();
@@ -424,7 +442,7 @@ RunStats Engine<D>::run() {
     for (;;) {
       if (!stop_reason_.empty()) { reason = stop_reason_; break; }
       if (scene_.t_end > 0 && t_ >= scene_.t_end * (1 - 1e-12)) { reason = "t_end"; break; }
-      if (scene_.max_steps > 0 && step_ >= scene_.max_steps) { reason = "max_steps"; break; }
+      if (scene_.max_steps > 0 && step_ >= scene_.max_steps) { reason = scene_.max_steps_reason; break; }
       one_step();
       progress.update(t_, scene_.t_end, step_, dt_, seconds_since(t0));
     }
@@ -452,6 +470,7 @@ RunStats Engine<D>::run() {
   s.pair_interactions_per_second = s.wall_time_s > 0 ? double(pair_evaluations_) / s.wall_time_s : 0;
   s.t_final = t_;
   s.stop_reason = reason;
+  s.threads = threads();
   s.pass_time_s = pipe_.times();
   for (const auto& [k, v] : extra_time_) s.pass_time_s[k] += v;
   double accounted = 0;
@@ -573,13 +592,13 @@ long Engine<D>::detached_particles(int body, double link) const {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   };
-  for (const auto& pr : pairs_.pairs) {
+  pairs_.for_each([&](std::size_t, const Pair<D>& pr) {
     const std::size_t i = pr.i, j = pr.j;
-    if (i < b0 || i >= b1 || j < b0 || j >= b1) continue;
+    if (i < b0 || i >= b1 || j < b0 || j >= b1) return;
     const Real reach = link * 0.5 * (P_.h[i] + P_.h[j]) / scene_.hdx;
-    if (pr.xij.squaredNorm() > reach * reach) continue;
+    if (pr.xij.squaredNorm() > reach * reach) return;
     parent[find(static_cast<long>(i - b0))] = find(static_cast<long>(j - b0));
-  }
+  });
   std::map<long, long> size;
   for (std::size_t k = 0; k < parent.size(); ++k) ++size[find(static_cast<long>(k))];
   long largest = 0;

@@ -61,14 +61,17 @@ class MirrorGhosts {
       }
   }
 
-  void rebuild(Particles<D>& P) {
+  // A new ghost set: the owned particles within `grow` kernel supports of a
+  // plane (grow = 1 + the Verlet skin, so that the set serves until the next
+  // neighbour rebuild).
+  void rebuild(Particles<D>& P, Real grow = 1.0) {
     src_.clear();
     plane_of_.clear();
     for (std::size_t k = 0; k < planes_.size(); ++k) {
       const auto& pl = planes_[k];
       for (std::size_t i = 0; i < P.owned; ++i) {
         const Real d = (P.x[i] - pl.point).dot(pl.n);
-        if (d < support_ * P.h[i]) { src_.push_back(static_cast<int>(i)); plane_of_.push_back(static_cast<int>(k)); }
+        if (d < grow * support_ * P.h[i]) { src_.push_back(static_cast<int>(i)); plane_of_.push_back(static_cast<int>(k)); }
       }
     }
     P.resize_ghosts(src_.size());
@@ -78,6 +81,17 @@ class MirrorGhosts {
       P.x[k] = P.x[i] - 2.0 * (P.x[i] - pl.point).dot(pl.n) * pl.n;
       P.m[k] = P.m[i]; P.h[k] = P.h[i]; P.rho0[k] = P.rho0[i];
       P.body[k] = P.body[i]; P.material[k] = P.material[i]; P.fixed[k] = 1;
+    }
+    sync_velocity(P);
+    sync_state(P);
+  }
+
+  // The same ghost set, moved with its sources (between neighbour rebuilds).
+  void update_positions(Particles<D>& P) const {
+    for (std::size_t g = 0; g < src_.size(); ++g) {
+      const std::size_t i = src_[g];
+      const auto& pl = planes_[plane_of_[g]];
+      P.x[P.owned + g] = P.x[i] - 2.0 * (P.x[i] - pl.point).dot(pl.n) * pl.n;
     }
     sync_velocity(P);
     sync_state(P);
@@ -153,7 +167,13 @@ class MirrorPass final : public Pass<D> {
   }
   void run(StepContext<D>& ctx) override {
     switch (hook_) {
-      case MirrorHook::Rebuild: m_->reflect_penetrating(ctx.P); m_->rebuild(ctx.P); break;
+      case MirrorHook::Rebuild:
+        // The ghost set changes only when the neighbour list is rebuilt
+        // (the same test decides both), so the Verlet candidates stay valid.
+        m_->reflect_penetrating(ctx.P);
+        if (ctx.pairs.rebuild_due(ctx.P.x, ctx.P.owned)) m_->rebuild(ctx.P, 1.0 + ctx.pairs.skin);
+        else m_->update_positions(ctx.P);
+        break;
       case MirrorHook::Velocity: m_->sync_velocity(ctx.P); break;
       case MirrorHook::State: m_->sync_state(ctx.P); break;
       case MirrorHook::Viscosity: m_->sync_av(ctx.P); break;

@@ -20,6 +20,7 @@
 #pragma once
 #include <vector>
 
+#include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
@@ -40,30 +41,31 @@ class Leapfrog {
     auto& P = ctx.P;
     const std::size_t n = P.owned;
     const Real half = 0.5 * dt;
-    for (std::size_t i = 0; i < n; ++i)
+    for_each_particle(n, [&](std::size_t i) {
       if (!P.fixed[i]) P.v[i] += half * P.a[i];
+    });
     pipe.run(Stage::Work, ctx);
     if (P.fields.xsph)
-      for (std::size_t i = 0; i < n; ++i) P.x[i] += dt * (P.v[i] + P.v_xsph[i]);
+      for_each_particle(n, [&](std::size_t i) { P.x[i] += dt * (P.v[i] + P.v_xsph[i]); });
     else
-      for (std::size_t i = 0; i < n; ++i) P.x[i] += dt * P.v[i];
+      for_each_particle(n, [&](std::size_t i) { P.x[i] += dt * P.v[i]; });
     pipe.run(Stage::Neighbours, ctx);
     pipe.run(Stage::Pair1, ctx);
-    for (std::size_t i = 0; i < n; ++i) {
+    for_each_particle(n, [&](std::size_t i) {
       P.rho[i] += dt * P.drho[i];
       P.e[i] += dt * P.de_old[i];  // predictor for an EOS that depends on e
-    }
+    });
     ctx.dt = dt;
     pipe.run(Stage::Constitutive, ctx);
     pipe.run(Stage::Eos, ctx);
     pipe.run(Stage::Pair2, ctx);
     pipe.run(Stage::Correction, ctx);
-    for (std::size_t i = 0; i < n; ++i) {
+    for_each_particle(n, [&](std::size_t i) {
       // e holds the predictor e^n + dt de_old: make the work time-centred
       // and add the rest.
       P.e[i] += dt * (0.5 * (P.de_new[i] - P.de_old[i]) + P.de[i]);
       if (!P.fixed[i]) P.v[i] += half * P.a[i];
-    }
+    });
   }
 };
 

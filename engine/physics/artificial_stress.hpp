@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "physics/stress.hpp"
+#include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
@@ -41,12 +42,12 @@ class ArtificialStressPass final : public Pass<D> {
   }
   void run(StepContext<D>& ctx) override {
     auto& P = ctx.P;
-    for (std::size_t i = 0; i < P.owned; ++i) {  // ghosts get theirs from the mirror sync
+    for_each_particle(P.owned, [&](std::size_t i) {  // ghosts get theirs from the mirror sync
       const int k = static_cast<int>(i);
       // a concrete Mat, not auto: an Eigen expression would refer to a dead temporary
       const typename Dim<D>::Mat sigma = stress_over_rho2<D, true>(P, k) * (P.rho[i] * P.rho[i]);
       P.R[i] = artificial_stress_tensor<D>(sigma, P.rho[i], eps_);
-    }
+    });
   }
 
  private:

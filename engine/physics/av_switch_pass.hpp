@@ -7,6 +7,7 @@
 #pragma once
 #include <algorithm>
 
+#include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
@@ -24,12 +25,12 @@ class AvSwitchPass final : public Pass<D> {
   void run(StepContext<D>& ctx) override {
     auto& P = ctx.P;
     const Real dt = ctx.dt;
-    for (std::size_t i = 0; i < P.owned; ++i) {
+    for_each_particle(P.owned, [&](std::size_t i) {
       const Real rate = 1.0 / (P.h[i] / (decay_ * P.c[i]));
       const Real source = std::max(P.drho[i] / P.rho[i], 0.0);  // = max(-div v, 0)
       const Real a = (P.alpha_av[i] + dt * (rate * amin_ + source * amax_)) / (1.0 + dt * (rate + source));
       P.alpha_av[i] = std::clamp(a, amin_, amax_);
-    }
+    });
   }
 
  private:

@@ -12,6 +12,7 @@
 
 #include "materials/eos.hpp"
 #include "materials/strength.hpp"
+#include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
@@ -29,11 +30,12 @@ class EosPass final : public Pass<D> {
   void run(StepContext<D>& ctx) override {
     auto& P = ctx.P;
     const Real shear = 4.0 * mu_ / 3.0;
-    for (int i : idx_) {
+    for_each_particle(idx_.size(), [&](std::size_t q) {
+      const int i = idx_[q];
       const EosState s = eos_(P.rho[i], P.e[i]);
       P.p[i] = s.p;
       P.c[i] = std::sqrt(s.dpdrho + shear / P.rho[i]);
-    }
+    });
   }
 
  private:
@@ -63,7 +65,8 @@ class StrengthPass final : public Pass<D> {
   void run(StepContext<D>& ctx) override {
     auto& P = ctx.P;
     const Real dt = ctx.dt;
-    for (int i : idx_) {
+    for_each_particle(idx_.size(), [&](std::size_t q) {
+      const int i = idx_[q];
       const Mat3 L3 = embed<D>(P.L[i]);
       Mat3 S1 = jaumann_update(P.S[i], L3, mu_, dt);
       if constexpr (plastic) {
@@ -74,7 +77,7 @@ class StrengthPass final : public Pass<D> {
         P.eps_p[i] += radial_return(S1, mu_, Y, yield_.modulus());
       }
       P.S[i] = S1;
-    }
+    });
   }
 
  private:

@@ -18,6 +18,7 @@
 // Reads: x, v, m, rho, h, body, body_pair_force. Writes: drho, (L), (active, contact_closed).
 #pragma once
 #include "physics/stress.hpp"
+#include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
@@ -40,14 +41,14 @@ class ContinuityPass final : public Pass<D> {
     using Vec = typename Dim<D>::Vec;
     auto& P = ctx.P;
     const std::size_t n = P.size();
-    for (std::size_t i = 0; i < n; ++i) P.drho[i] = 0.0;
-    if constexpr (Strength) for (auto& l : P.L) l.setZero();
-    const auto& pairs = ctx.pairs.pairs;
+    for_each_particle(n, [&](std::size_t i) {
+      P.drho[i] = 0.0;
+      if constexpr (Strength) P.L[i].setZero();
+    });
     if constexpr (Contact) decide_contact(ctx);
 
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      if constexpr (Contact) if (!ctx.active[k]) continue;
-      const auto& pr = pairs[k];
+    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+      if constexpr (Contact) if (!ctx.active[k]) return;
       const int i = pr.i, j = pr.j;
       const Vec g = pr.F * pr.xij;
       const Vec vij = P.v[i] - P.v[j];
@@ -64,14 +65,14 @@ class ContinuityPass final : public Pass<D> {
         P.L[i] -= (P.m[j] / P.rho[j]) * vg;
         P.L[j] -= (P.m[i] / P.rho[i]) * vg;
       }
-    }
+    });
     if constexpr (Volume) volume_scale(ctx);
   }
 
  private:
   void volume_scale(StepContext<D>& ctx) {
     auto& P = ctx.P;
-    for (std::size_t i = 0; i < P.size(); ++i) P.drho[i] *= P.rho[i];
+    for_each_particle(P.size(), [&](std::size_t i) { P.drho[i] *= P.rho[i]; });
   }
   void decide_contact(StepContext<D>& ctx) {
     using Vec = typename Dim<D>::Vec;
@@ -91,19 +92,18 @@ class ContinuityPass final : public Pass<D> {
             ctx.body_pair_force[a * nb + b].dot(centroid_[b] - centroid_[a]) > 0) {
           ctx.contact_closed[a * nb + b] = ctx.contact_closed[b * nb + a] = 0;
         }
-    // close the open ones whose particles touch
-    const auto& pairs = ctx.pairs.pairs;
-    for (const auto& pr : pairs) {
+    // close the open ones whose particles touch (pairs between bodies are far pairs)
+    ctx.pairs.for_each_far([&](std::size_t, const Pair<D>& pr) {
       const int a = P.body[pr.i], b = P.body[pr.j];
-      if (a == b || ctx.contact_closed[a * nb + b]) continue;
+      if (a == b || ctx.contact_closed[a * nb + b]) return;
       const Real touch = (1.0 + 1e-6) * 0.5 * (P.h[pr.i] + P.h[pr.j]) / hdx_;
       if (pr.xij.squaredNorm() <= touch * touch) ctx.contact_closed[a * nb + b] = ctx.contact_closed[b * nb + a] = 1;
-    }
-    ctx.active.resize(pairs.size());
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      const int a = P.body[pairs[k].i], b = P.body[pairs[k].j];
+    });
+    ctx.active.resize(ctx.pairs.size());
+    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+      const int a = P.body[pr.i], b = P.body[pr.j];
       ctx.active[k] = a == b || ctx.contact_closed[a * nb + b];
-    }
+    });
   }
 
   Real hdx_;

@@ -22,6 +22,7 @@
 #pragma once
 #include <vector>
 
+#include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
@@ -45,33 +46,30 @@ class ShawReidCorrectionPass final : public Pass<D> {
   void run(StepContext<D>& ctx) override {
     auto& P = ctx.P;
     const std::size_t n = P.size();
-    const auto& pairs = ctx.pairs.pairs;
     auto active = [&](std::size_t k) {
       if constexpr (Contact) return ctx.active[k] != 0;
       else { (void)k; return true; }
     };
     if constexpr (V != CorrectionVariant::Paper) {
       shepard_.resize(n);
-      for (std::size_t i = 0; i < n; ++i) shepard_[i] = P.m[i] / P.rho[i] * Kernel::W(0.0, P.h[i]);
-      for (std::size_t k = 0; k < pairs.size(); ++k) {
-        if (!active(k)) continue;
-        const auto& pr = pairs[k];
+      for_each_particle(n, [&](std::size_t i) { shepard_[i] = P.m[i] / P.rho[i] * Kernel::W(0.0, P.h[i]); });
+      for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+        if (!active(k)) return;
         shepard_[pr.i] += P.m[pr.j] / P.rho[pr.j] * pr.W;
         shepard_[pr.j] += P.m[pr.i] / P.rho[pr.i] * pr.W;
-      }
+      });
     }
     // source_j: what particle j spreads; smoothing weight of j at i: V_j W_ij
     // (paper, Shepard) or m_j V_i W_ij / (m_i s_j) (conservative).
-    for (std::size_t i = 0; i < n; ++i) {
+    for_each_particle(n, [&](std::size_t i) {
       const Real w = P.m[i] / P.rho[i] * Kernel::W(0.0, P.h[i]);
       Real f = w;
       if constexpr (V == CorrectionVariant::Conservative) f = w / shepard_[i];
       P.a_av_smooth[i] = f * P.a_av[i];
       P.de_av_smooth[i] = f * P.de_av[i];
-    }
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      if (!active(k)) continue;
-      const auto& pr = pairs[k];
+    });
+    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+      if (!active(k)) return;
       const int i = pr.i, j = pr.j;
       Real wj = P.m[j] / P.rho[j] * pr.W, wi = P.m[i] / P.rho[i] * pr.W;  // weight of j at i, of i at j
       if constexpr (V == CorrectionVariant::Conservative) {
@@ -83,8 +81,8 @@ class ShawReidCorrectionPass final : public Pass<D> {
       P.a_av_smooth[j] += wi * P.a_av[i];
       P.de_av_smooth[i] += wj * P.de_av[j];
       P.de_av_smooth[j] += wi * P.de_av[i];
-    }
-    for (std::size_t i = 0; i < n; ++i) {
+    });
+    for_each_particle(n, [&](std::size_t i) {
       if constexpr (V == CorrectionVariant::Shepard) {
         P.a_av_smooth[i] /= shepard_[i];
         P.de_av_smooth[i] /= shepard_[i];
@@ -92,7 +90,7 @@ class ShawReidCorrectionPass final : public Pass<D> {
       P.a[i] -= lambda_ * P.a_av_smooth[i];
       if constexpr (V == CorrectionVariant::Conservative) P.de_new[i] += lambda_ * P.v[i].dot(P.a_av_smooth[i]);
       else P.de[i] -= lambda_ * P.de_av_smooth[i];
-    }
+    });
   }
 
  private:
@@ -112,7 +110,7 @@ class CorrectionWorkPass final : public Pass<D> {
   std::string terms() const override { return "energy of the old conservative correction on v^{n+1/2}"; }
   void run(StepContext<D>& ctx) override {
     auto& P = ctx.P;
-    for (std::size_t i = 0; i < P.owned; ++i) P.de_old[i] += lambda_ * P.v[i].dot(P.a_av_smooth[i]);
+    for_each_particle(P.owned, [&](std::size_t i) { P.de_old[i] += lambda_ * P.v[i].dot(P.a_av_smooth[i]); });
   }
 
  private:

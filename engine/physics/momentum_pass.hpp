@@ -22,6 +22,7 @@
 #include <cmath>
 
 #include "physics/stress.hpp"
+#include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
@@ -67,24 +68,24 @@ class MomentumPass final : public Pass<D> {
     auto& P = ctx.P;
     const std::size_t n = P.size();
     sr2_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    for_each_particle(n, [&](std::size_t i) {
       P.a[i].setZero();
       P.de_new[i] = 0.0;
       P.de[i] = 0.0;
       sr2_[i] = stress_over_rho2<D, Strength>(P, static_cast<int>(i));
       if constexpr (AV) { P.a_av[i].setZero(); P.de_av[i] = 0.0; P.mu_max[i] = 0.0; }
-    }
+    });
     if constexpr (MultiBody) {
       for (auto& f : ctx.body_force) f.setZero();
       for (auto& f : ctx.body_pair_force) f.setZero();
     }
     const Real eta2 = av_.eta * av_.eta;
-    if constexpr (AV) ctx.pair_pi.assign(ctx.pairs.pairs.size(), 0.0);
+    if constexpr (AV) ctx.pair_pi.resize(ctx.pairs.size());
 
-    const auto& pairs = ctx.pairs.pairs;
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      if constexpr (Contact) if (!ctx.active[k]) continue;
-      const auto& pr = pairs[k];
+    // Pairs between bodies are far pairs (pair_list.hpp), run serially: the
+    // per-body force sums below need no lock.
+    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+      if constexpr (Contact) if (!ctx.active[k]) { if constexpr (AV) ctx.pair_pi[k] = 0.0; return; }
       const int i = pr.i, j = pr.j;
       const Vec g = pr.F * pr.xij;
       const Vec vij = P.v[i] - P.v[j];
@@ -94,6 +95,7 @@ class MomentumPass final : public Pass<D> {
       if constexpr (ArtStress) f += (asw_(pr.W, 0.5 * (P.h[i] + P.h[j])) * (P.R[i] + P.R[j])) * g;
       if constexpr (AV) {
         const Real vx = vij.dot(pr.xij);
+        Real Pi = 0.0;
         if (vx < 0) {
           const Real hij = 0.5 * (P.h[i] + P.h[j]);
           const Real mu = hij * vx / (pr.xij.squaredNorm() + eta2 * hij * hij);
@@ -104,18 +106,18 @@ class MomentumPass final : public Pass<D> {
             alpha = 0.5 * (P.alpha_av[i] + P.alpha_av[j]);
             beta = av_.beta * alpha / av_.alpha;
           }
-          const Real Pi = (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+          Pi = (-alpha * cbar * mu + beta * mu * mu) / rhobar;
           const Vec fa = -Pi * g;
           P.a_av[i] += P.m[j] * fa;
           P.a_av[j] -= P.m[i] * fa;
           const Real ea = 0.5 * Pi * vdw;
           P.de_av[i] += P.m[j] * ea;
           P.de_av[j] += P.m[i] * ea;
-          ctx.pair_pi[k] = Pi;
           P.mu_max[i] = std::max(P.mu_max[i], -mu);
           P.mu_max[j] = std::max(P.mu_max[j], -mu);
           f += fa;
         }
+        ctx.pair_pi[k] = Pi;
       }
       P.a[i] += P.m[j] * f;
       P.a[j] -= P.m[i] * f;
@@ -132,7 +134,7 @@ class MomentumPass final : public Pass<D> {
           ctx.body_pair_force[bj * ctx.bodies + bi] -= fij;
         }
       }
-    }
+    });
   }
 
  private:

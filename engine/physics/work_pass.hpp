@@ -11,6 +11,7 @@
 #pragma once
 #include "physics/momentum_pass.hpp"
 #include "physics/stress.hpp"
+#include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
@@ -29,14 +30,12 @@ class WorkPass final : public Pass<D> {
     auto& P = ctx.P;
     const std::size_t n = P.size();
     sr2_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    for_each_particle(n, [&](std::size_t i) {
       P.de_old[i] = 0.0;
       sr2_[i] = stress_over_rho2<D, Strength>(P, static_cast<int>(i));
-    }
-    const auto& pairs = ctx.pairs.pairs;
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      if constexpr (Contact) if (!ctx.active[k]) continue;
-      const auto& pr = pairs[k];
+    });
+    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+      if constexpr (Contact) if (!ctx.active[k]) return;
       const int i = pr.i, j = pr.j;
       const Vec vij = P.v[i] - P.v[j];
       const Vec g = pr.F * pr.xij;
@@ -46,7 +45,7 @@ class WorkPass final : public Pass<D> {
       if constexpr (AV) w += 0.5 * ctx.pair_pi[k] * vij.dot(g);
       P.de_old[i] += P.m[j] * w;
       P.de_old[j] += P.m[i] * w;
-    }
+    });
   }
 
  private:

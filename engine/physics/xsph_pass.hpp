@@ -5,6 +5,7 @@
 // on the old pairs with the half-step velocity, just before the drift.
 // Reads: v, m, rho. Writes: v_xsph.
 #pragma once
+#include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
@@ -19,16 +20,15 @@ class XsphPass final : public Pass<D> {
   void run(StepContext<D>& ctx) override {
     using Vec = typename Dim<D>::Vec;
     auto& P = ctx.P;
-    for (auto& v : P.v_xsph) v.setZero();
-    const auto& pairs = ctx.pairs.pairs;
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      if (!ctx.active.empty() && !ctx.active[k]) continue;
-      const auto& pr = pairs[k];
+    for_each_particle(P.v_xsph.size(), [&](std::size_t i) { P.v_xsph[i].setZero(); });
+    const bool contact = !ctx.active.empty();
+    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+      if (contact && !ctx.active[k]) return;
       const int i = pr.i, j = pr.j;
       const Vec w = (eps_ * pr.W / (0.5 * (P.rho[i] + P.rho[j]))) * (P.v[j] - P.v[i]);
       P.v_xsph[i] += P.m[j] * w;
       P.v_xsph[j] -= P.m[i] * w;
-    }
+    });
   }
 
  private:

@@ -45,14 +45,15 @@ template <int D>
 void compare(const std::vector<Vec<D>>& x, const std::vector<double>& h, std::size_t owned) {
   PairList<D> list;
   list.template build<CubicSpline<D>>(x, h, owned);
+  const std::vector<Pair<D>> pairs = list.all();
   const auto ref = brute_force<D>(x, h, owned);
-  INFO("D = " << D << ", N = " << x.size() << " (" << owned << " owned): " << list.pairs.size() << " pairs from the cell list, "
+  INFO("D = " << D << ", N = " << x.size() << " (" << owned << " owned): " << pairs.size() << " pairs from the cell list, "
        << ref.size() << " by brute force");
   REQUIRE(!ref.empty());
-  CHECK(list.pairs.size() == ref.size());
+  CHECK(pairs.size() == ref.size());
   std::map<std::pair<int, int>, int> seen;
   long bad_value = 0, bad_order = 0, missing = 0, bad_xij = 0;
-  for (const auto& p : list.pairs) {
+  for (const auto& p : pairs) {
     if (!(p.i < p.j)) ++bad_order;
     ++seen[{p.i, p.j}];
     auto it = ref.find({p.i, p.j});
@@ -126,7 +127,7 @@ TEMPLATE_TEST_CASE_SIG("pairs: a far outlier (sparse cell path) changes nothing"
   PairList<D> list;
   list.template build<CubicSpline<D>>(x, h, x.size());
   int far_pairs = 0;
-  for (const auto& p : list.pairs) if (p.i >= n && p.j >= n) ++far_pairs;
+  for (const auto& p : list.all()) if (p.i >= n && p.j >= n) ++far_pairs;
   CHECK(far_pairs == 3);
 }
 

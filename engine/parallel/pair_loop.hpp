@@ -1,0 +1,40 @@
+// Loops of the passes over pairs and particles, threaded without atomics or
+// locks. for_each_pair runs the near pairs of the even index blocks in
+// parallel, then those of the odd blocks, then the far pairs serially (see
+// neighbors/pair_list.hpp): no two threads ever write the same particle, and
+// every particle's sum is taken in the same order for any thread count.
+#pragma once
+#include <cstddef>
+
+#include "neighbors/pair_list.hpp"
+
+namespace sphlua {
+
+// f(k, pair) for every pair; f may add to both pair.i and pair.j.
+template <int D, class F>
+void for_each_pair(const PairList<D>& pl, F&& f) {
+  const long nb = static_cast<long>(pl.blocks());
+  for (long phase = 0; phase < 2; ++phase) {
+#pragma omp parallel for schedule(dynamic, 1) if (nb > 2)
+    for (long b = phase; b < nb; b += 2) {
+      const auto& blk = pl.block(b);
+      std::size_t k = blk.near_offset;
+      for (const auto& pr : blk.near) f(k++, pr);
+    }
+  }
+  for (long b = 0; b < nb; ++b) {
+    const auto& blk = pl.block(b);
+    std::size_t k = blk.far_offset;
+    for (const auto& pr : blk.far) f(k++, pr);
+  }
+}
+
+// f(i) for i in [0, n), statically split: for loops whose iterations are independent.
+template <class F>
+void for_each_particle(std::size_t n, F&& f) {
+  const long m = static_cast<long>(n);
+#pragma omp parallel for schedule(static) if (m > 1024)
+  for (long i = 0; i < m; ++i) f(static_cast<std::size_t>(i));
+}
+
+}  // namespace sphlua
