@@ -65,7 +65,7 @@ Engine<D>::Engine(SceneSpec scene) : scene_(std::move(scene)) {
   const int nb = static_cast<int>(scene_.bodies.size());
   body_pair_force_.assign(nb * nb, Vec::Zero());
   contact_closed_.assign(nb * nb, 0);
-  ctx_ = std::make_unique<StepContext<D>>(StepContext<D>{P_, pairs_, active_, body_force_, body_pair_force_, contact_closed_, pair_pi_, 0.0});
+  ctx_ = std::make_unique<StepContext<D>>(StepContext<D>{P_, pairs_, active_, body_force_, body_pair_force_, contact_closed_, pair_force_, 0.0});
   ctx_->bodies = nb;
   getters_ = scalar_fields(P_);
   for (const auto& f : scene_.output.fields)

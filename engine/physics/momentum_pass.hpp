@@ -15,9 +15,10 @@
 //   de_av_i  = 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij
 // a = pressure/stress part + a_av; de_new includes the AV work. With several bodies, the force
 // that each body receives from the others is summed too (contact diagnostics).
-// Pi_ij is kept per pair for the work pass of the next step.
+// The pair force f_ij (per unit masses: m_i a_i gets m_i m_j f_ij) is kept per
+// pair for the work pass of the next step.
 // Reads: x, v, m, rho, p, c, h, (S), body, (active). Writes: a, de_new, de,
-// (a_av, de_av, mu_max, pair_pi), body_force.
+// pair_force, (a_av, de_av, mu_max), body_force.
 #pragma once
 #include <cmath>
 
@@ -80,12 +81,12 @@ class MomentumPass final : public Pass<D> {
       for (auto& f : ctx.body_pair_force) f.setZero();
     }
     const Real eta2 = av_.eta * av_.eta;
-    if constexpr (AV) ctx.pair_pi.resize(ctx.pairs.size());
+    ctx.pair_force.resize(ctx.pairs.size());
 
     // Pairs between bodies are far pairs (pair_list.hpp), run serially: the
     // per-body force sums below need no lock.
     for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
-      if constexpr (Contact) if (!ctx.active[k]) { if constexpr (AV) ctx.pair_pi[k] = 0.0; return; }
+      if constexpr (Contact) if (!ctx.active[k]) { ctx.pair_force[k].setZero(); return; }
       const int i = pr.i, j = pr.j;
       const Vec g = pr.F * pr.xij;
       const Vec vij = P.v[i] - P.v[j];
@@ -95,7 +96,6 @@ class MomentumPass final : public Pass<D> {
       if constexpr (ArtStress) f += (asw_(pr.W, 0.5 * (P.h[i] + P.h[j])) * (P.R[i] + P.R[j])) * g;
       if constexpr (AV) {
         const Real vx = vij.dot(pr.xij);
-        Real Pi = 0.0;
         if (vx < 0) {
           const Real hij = 0.5 * (P.h[i] + P.h[j]);
           const Real mu = hij * vx / (pr.xij.squaredNorm() + eta2 * hij * hij);
@@ -106,7 +106,7 @@ class MomentumPass final : public Pass<D> {
             alpha = 0.5 * (P.alpha_av[i] + P.alpha_av[j]);
             beta = av_.beta * alpha / av_.alpha;
           }
-          Pi = (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+          const Real Pi = (-alpha * cbar * mu + beta * mu * mu) / rhobar;
           const Vec fa = -Pi * g;
           P.a_av[i] += P.m[j] * fa;
           P.a_av[j] -= P.m[i] * fa;
@@ -117,8 +117,8 @@ class MomentumPass final : public Pass<D> {
           P.mu_max[j] = std::max(P.mu_max[j], -mu);
           f += fa;
         }
-        ctx.pair_pi[k] = Pi;
       }
+      ctx.pair_force[k] = f;
       P.a[i] += P.m[j] * f;
       P.a[j] -= P.m[i] * f;
       const Real pw = -0.5 * vij.dot(f);

@@ -7,7 +7,7 @@
 // energy is conserved up to the bounded leapfrog term, not merely to first
 // order in dt, as it is when the old work is taken on the new pairs.
 // Includes the artificial-stress force when enabled, so its work is booked too.
-// Reads: v, m, rho, p, (S), (R), (pair_pi), (active). Writes: de_old.
+// Reads: v, m, pair_force, (active). Writes: de_old.
 #pragma once
 #include "physics/momentum_pass.hpp"
 #include "physics/stress.hpp"
@@ -19,7 +19,7 @@ namespace sphlua {
 template <int D, bool AV, bool Strength, bool ArtStress, bool Contact>
 class WorkPass final : public Pass<D> {
  public:
-  explicit WorkPass(ArtificialStressWeight<D> asw = {}) : asw_(asw) {}
+  explicit WorkPass(ArtificialStressWeight<D> = {}) {}
   std::string name() const override { return "work_old"; }
   Stage stage() const override { return Stage::Work; }
   std::string terms() const override {
@@ -28,29 +28,19 @@ class WorkPass final : public Pass<D> {
   void run(StepContext<D>& ctx) override {
     using Vec = typename Dim<D>::Vec;
     auto& P = ctx.P;
-    const std::size_t n = P.size();
-    sr2_.resize(n);
-    for_each_particle(n, [&](std::size_t i) {
-      P.de_old[i] = 0.0;
-      sr2_[i] = stress_over_rho2<D, Strength>(P, static_cast<int>(i));
-    });
+    for_each_particle(P.size(), [&](std::size_t i) { P.de_old[i] = 0.0; });
+    // f_ij of the old momentum pass holds the stress, artificial-stress and
+    // AV parts of the old force on this very pair list: its work on the new
+    // velocity is one dot product.
     for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
       if constexpr (Contact) if (!ctx.active[k]) return;
       const int i = pr.i, j = pr.j;
       const Vec vij = P.v[i] - P.v[j];
-      const Vec g = pr.F * pr.xij;
-      typename Dim<D>::Mat s = sr2_[i] + sr2_[j];
-      if constexpr (ArtStress) s += asw_(pr.W, 0.5 * (P.h[i] + P.h[j])) * (P.R[i] + P.R[j]);
-      Real w = -0.5 * vij.dot(s * g);
-      if constexpr (AV) w += 0.5 * ctx.pair_pi[k] * vij.dot(g);
+      const Real w = -0.5 * vij.dot(ctx.pair_force[k]);
       P.de_old[i] += P.m[j] * w;
       P.de_old[j] += P.m[i] * w;
     });
   }
-
- private:
-  ArtificialStressWeight<D> asw_;
-  std::vector<typename Dim<D>::Mat> sr2_;
 };
 
 }  // namespace sphlua

@@ -37,7 +37,7 @@ struct StepContext {
   std::vector<Vec>& body_force;        // force on each body from the other bodies
   std::vector<Vec>& body_pair_force;   // [a * bodies + b]: force on body a from body b
   std::vector<unsigned char>& contact_closed;  // [a * bodies + b]: compression-only contact state
-  std::vector<Real>& pair_pi;          // Pi_ij of the last momentum pass (AV only)
+  std::vector<Vec>& pair_force;        // per pair: the last momentum pass's force per unit masses (work pass)
   Real dt = 0.0;                       // for point passes that integrate (constitutive)
   int bodies = 1;
 };

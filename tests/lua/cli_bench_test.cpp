@@ -15,7 +15,7 @@ nlohmann::json summary_of(const fs::path& out) { return nlohmann::json::parse(te
 
 }  // namespace
 
-TEST_CASE("--steps N stops after N steps, overriding the deck's t_end and max_steps", "[cli][bench]") {
+TEST_CASE("cli: --steps N stops after N steps, overriding the deck's t_end and max_steps", "[cli][bench]") {
   // rods.lua ends at a t_end thousands of steps away
   fs::path out = test::scratch_dir("steps_tend");
   auto r = test::run_sphlua("decks/rods.lua n=20 --steps 7 --out '" + out.string() + "'");
@@ -33,7 +33,7 @@ TEST_CASE("--steps N stops after N steps, overriding the deck's t_end and max_st
   CHECK(j["metrics"]["steps"] == 13.0);
 }
 
-TEST_CASE("--threads N sets the engine's threads and summary.json records them", "[cli][bench]") {
+TEST_CASE("cli: --threads N sets the engine's threads and summary.json records them", "[cli][bench]") {
   const int want = sphlua::threads_available() ? 2 : 1;
   fs::path out = test::scratch_dir("threads");
   auto r = test::run_sphlua("tests/lua/decks/tiny.lua --threads 2 --out '" + out.string() + "'");
