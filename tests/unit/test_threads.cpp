@@ -95,28 +95,22 @@ double relative_difference(const State& a, const State& b) {
 
 }  // namespace
 
-TEST_CASE("threads: 1 and 2 threads give the same state to round-off", "[threads]") {
+TEST_CASE("threads: 1 and 2 threads agree to round-off, two 2-thread runs bitwise", "[threads]") {
   if (!threads_available()) { WARN("built without OpenMP: nothing to compare"); return; }
-  const State one = run_with(1), two = run_with(2);
+  const State one = run_with(1), two = run_with(2), again = run_with(2);
   REQUIRE(one.particles > 2000);  // enough for the loops to be split
   // the discs have met: a state still equal to the start would pass trivially
-  const auto& e = one.fields[5];
   double emax = 0;
-  for (double v : e) emax = std::max(emax, std::abs(v));
+  for (double v : one.fields[5]) emax = std::max(emax, std::abs(v));
   INFO("max |e| = " << emax);
   REQUIRE(emax > 1.0);
   CHECK(relative_difference(one, two) < 1e-12);
+  REQUIRE(two.fields.size() == again.fields.size());
+  for (std::size_t f = 0; f < two.fields.size(); ++f) CHECK(two.fields[f] == again.fields[f]);
 }
 
 TEST_CASE("neighbours: the Verlet list gives the state of a fresh search every step", "[threads][pairs]") {
   // same pairs, summed in another order (the candidate grid differs): round-off only
   const double d = relative_difference(run_with(1, 0.2), run_with(1, 0.0));
   CHECK(d < 1e-9);
-}
-
-TEST_CASE("threads: two runs on 2 threads are bitwise equal", "[threads]") {
-  if (!threads_available()) { WARN("built without OpenMP: nothing to compare"); return; }
-  const State a = run_with(2), b = run_with(2);
-  REQUIRE(a.fields.size() == b.fields.size());
-  for (std::size_t f = 0; f < a.fields.size(); ++f) CHECK(a.fields[f] == b.fields[f]);
 }
