@@ -21,13 +21,15 @@
 //   de_av_i  = 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij
 // a = pressure/stress part + a_av; de_new includes the AV work. With several bodies, the force
 // that each body receives from the others is summed too (contact diagnostics).
-// Pi_ij is kept per pair for the work pass of the next step.
+// The pair force f_ij (per unit masses: m_i a_i gets m_i m_j f_ij) is kept per
+// pair for the work pass of the next step.
 // Reads: x, v, m, rho, p, c, h, (S), body, (active). Writes: a, de_new, de,
-// (a_av, de_av, mu_max, pair_pi), body_force.
+// pair_force, pair_force_split, (a_av, de_av, mu_max), body_force.
 #pragma once
 #include <cmath>
 
 #include "physics/stress.hpp"
+#include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
@@ -75,24 +77,25 @@ class MomentumPass final : public Pass<D> {
     auto& P = ctx.P;
     const std::size_t n = P.size();
     sr2_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    for_each_particle(n, [&](std::size_t i) {
       P.a[i].setZero();
       P.de_new[i] = 0.0;
       P.de[i] = 0.0;
       sr2_[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
       if constexpr (AV) { P.a_av[i].setZero(); P.de_av[i] = 0.0; P.mu_max[i] = 0.0; }
-    }
+    });
     if constexpr (MultiBody) {
       for (auto& f : ctx.body_force) f.setZero();
       for (auto& f : ctx.body_pair_force) f.setZero();
     }
     const Real eta2 = av_.eta * av_.eta;
-    if constexpr (AV) ctx.pair_pi.assign(ctx.pairs.pairs.size(), 0.0);
+    ctx.pair_force.resize(ctx.pairs.size());
+    ctx.pair_force_split.resize(ctx.pairs.size());
 
-    const auto& pairs = ctx.pairs.pairs;
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      if constexpr (Contact) if (!ctx.active[k]) continue;
-      const auto& pr = pairs[k];
+    // Pairs between bodies are far pairs (pair_list.hpp), run serially: the
+    // per-body force sums below need no lock.
+    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+      if constexpr (Contact) if (!ctx.active[k]) { ctx.pair_force[k].setZero(); ctx.pair_force_split[k].setZero(); return; }
       const int i = pr.i, j = pr.j;
       const Vec g = pr.F * pr.xij;
       const Vec vij = P.v[i] - P.v[j];
@@ -124,13 +127,14 @@ class MomentumPass final : public Pass<D> {
           const Real ea = 0.5 * Pi * vdw;
           P.de_av[i] += P.m[j] * ea;
           P.de_av[j] += P.m[i] * ea;
-          ctx.pair_pi[k] = Pi;
           P.mu_max[i] = std::max(P.mu_max[i], -mu);
           P.mu_max[j] = std::max(P.mu_max[j], -mu);
           f += fa;
           fshared += fa;
         }
       }
+      ctx.pair_force[k] = f;
+      ctx.pair_force_split[k] = fi - fj;
       P.a[i] += P.m[j] * f;
       P.a[j] -= P.m[i] * f;
       const Real pw = -0.5 * vij.dot(fshared);
@@ -146,7 +150,7 @@ class MomentumPass final : public Pass<D> {
           ctx.body_pair_force[bj * ctx.bodies + bi] -= fij;
         }
       }
-    }
+    });
   }
 
  private:

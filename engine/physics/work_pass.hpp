@@ -8,10 +8,11 @@
 // energy is conserved up to the bounded leapfrog term, not merely to first
 // order in dt, as it is when the old work is taken on the new pairs.
 // Includes the artificial-stress force when enabled, so its work is booked too.
-// Reads: v, m, rho, p, (S), (R), (pair_pi), (active). Writes: de_old.
+// Reads: v, m, pair_force, pair_force_split, (active). Writes: de_old.
 #pragma once
 #include "physics/momentum_pass.hpp"
 #include "physics/stress.hpp"
+#include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
@@ -19,7 +20,7 @@ namespace sphlua {
 template <int D, bool AV, bool Strength, bool ArtStress, bool Contact, bool Volume = false>
 class WorkPass final : public Pass<D> {
  public:
-  explicit WorkPass(ArtificialStressWeight<D> asw = {}) : asw_(asw) {}
+  explicit WorkPass(ArtificialStressWeight<D> = {}) {}
   std::string name() const override { return "work_old"; }
   Stage stage() const override { return Stage::Work; }
   std::string terms() const override {
@@ -28,33 +29,22 @@ class WorkPass final : public Pass<D> {
   void run(StepContext<D>& ctx) override {
     using Vec = typename Dim<D>::Vec;
     auto& P = ctx.P;
-    const std::size_t n = P.size();
-    sr2_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      P.de_old[i] = 0.0;
-      sr2_[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
-    }
-    const auto& pairs = ctx.pairs.pairs;
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      if constexpr (Contact) if (!ctx.active[k]) continue;
-      const auto& pr = pairs[k];
+    for_each_particle(P.size(), [&](std::size_t i) { P.de_old[i] = 0.0; });
+    // The old momentum pass kept, per pair, the force f_ij (stress,
+    // artificial-stress and AV parts) and the difference of the two own-stress
+    // parts d_ij = f_i - f_j: each particle's share of the work on the new
+    // velocity is then -1/2 v_ij . (f_ij +- d_ij) (own stress whole, the rest
+    // halved, as momentum_pass.hpp books it), two dot products.
+    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+      if constexpr (Contact) if (!ctx.active[k]) return;
       const int i = pr.i, j = pr.j;
       const Vec vij = P.v[i] - P.v[j];
-      const Vec g = pr.F * pr.xij;
-      // as in the momentum pass: own stress to each particle, AV and artificial stress halved
-      const Real scale = pair_stress_scale<D, Volume>(P, i, j);
-      const Real wi = -scale * vij.dot(sr2_[i] * g), wj = -scale * vij.dot(sr2_[j] * g);
-      Real w = 0.0;
-      if constexpr (ArtStress) w -= 0.5 * vij.dot((asw_(pr.W, 0.5 * (P.h[i] + P.h[j])) * (P.R[i] + P.R[j])) * g);
-      if constexpr (AV) w += 0.5 * ctx.pair_pi[k] * vij.dot(g);
-      P.de_old[i] += P.m[j] * (w + wi);
-      P.de_old[j] += P.m[i] * (w + wj);
-    }
+      const Real w = -0.5 * vij.dot(ctx.pair_force[k]);
+      const Real d = -0.5 * vij.dot(ctx.pair_force_split[k]);
+      P.de_old[i] += P.m[j] * (w + d);
+      P.de_old[j] += P.m[i] * (w - d);
+    });
   }
-
- private:
-  ArtificialStressWeight<D> asw_;
-  std::vector<typename Dim<D>::Mat> sr2_;
 };
 
 }  // namespace sphlua
