@@ -14,6 +14,7 @@ add_library(sphlua_lua STATIC
   materials.cpp
   options.cpp
   params.cpp
+  sandbox.cpp
   planes.cpp
   simulation_binding.cpp
   step_view.cpp

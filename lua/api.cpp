@@ -35,6 +35,10 @@ void register_deck_api(lua_State* L) {
   lua_setfield(L, sph, "version");
   lua_pushboolean(L, ctx.config.dry_run);
   lua_setfield(L, sph, "dry_run");
+  lua_pushstring(L, ctx.config.out_dir.c_str());
+  lua_setfield(L, sph, "out_dir");
+  lua_pushboolean(L, ctx.record.sandboxed);
+  lua_setfield(L, sph, "sandboxed");
 
   lua_createtable(L, 0, 1);
   lua_pushcfunction(L, (guarded<"sph", sph_index>));

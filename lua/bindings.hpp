@@ -10,7 +10,7 @@ namespace sphlua::lua {
 struct DeckContext;
 struct SimState;
 
-// environment.cpp: the standard libraries a deck may use (the future sandbox).
+// environment.cpp: the standard libraries of a deck outside the sandbox (all of them).
 void open_deck_environment(lua_State* L);
 
 void register_params(lua_State* L, int sph);      // params.cpp

@@ -1,5 +1,7 @@
 // sim:body{ name, material, shape, dx, velocity, fixed, origin }: fills a body
 // with the lattice points of its shape and gives them their initial velocity.
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "bindings.hpp"
@@ -8,6 +10,7 @@
 #include "convert.hpp"
 #include "handles.hpp"
 #include "options.hpp"
+#include "sandbox.hpp"
 
 namespace sphlua::lua {
 
@@ -94,6 +97,12 @@ int sim_body(lua_State* L) {
     }
   }
   opt.finish();  // before the fill: a typo must not wait for a million predicate calls
+  if (const Sandbox* sandbox = Sandbox::of(L)) {
+    const Bounds b = shape.shape->bounds();
+    double sites = 1;  // lattice sites the fill tests, within one per axis
+    for (int d = 0; d < dim; ++d) sites *= std::floor((b.hi[d] - b.lo[d]) / body.dx) + 2;
+    sandbox->check_particles(sites, where(L) + "sim:body: body '" + body.name + "': ");
+  }
 
   {
     ActiveThread active(ctx, L);  // predicate shapes call back into Lua on this thread

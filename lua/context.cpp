@@ -38,6 +38,7 @@ int exit_code(ErrorKind kind) {
     case ErrorKind::Option: return 2;
     case ErrorKind::Run: return 3;
     case ErrorKind::Script: return 1;
+    case ErrorKind::Sandbox: return 4;
   }
   return 1;
 }

@@ -12,12 +12,22 @@
 
 namespace sphlua::lua {
 
+// Bounds and switch of the sandbox for untrusted decks (sandbox.hpp).
+struct SandboxConfig {
+  bool enabled = false;                        // --sandbox, or the deck's "-- sphlua: sandbox" line
+  long long instructions = 1'000'000'000;      // per callback and for the top level (--sandbox-instructions)
+  double memory_mb = 1024;                     // the deck's Lua heap (--sandbox-memory)
+  double particles = 1e7;                      // per body (--sandbox-particles)
+};
+
 struct DeckConfig {
   std::string path;                                         // as given: messages quote it
   std::vector<std::pair<std::string, std::string>> overrides;  // name=value, command-line order
   std::string out_dir;                                      // empty: the engine writes no files
   bool dry_run = false;                                     // stop at sim:run() after describe()
   bool progress = false;                                    // force output.progress on
+  SandboxConfig sandbox;
+  std::string source;  // the deck's text if given here (fuzzer); else read from `path`
 };
 
 // A parameter's value keeps the type of its default (integers stay integers).
@@ -31,6 +41,7 @@ struct DeckRecord {
   std::optional<RunStats> stats;                 // of the last completed run
   std::string run_error;                         // why the last attempted run failed
   std::string deck_error;                        // why the deck failed (possibly after its run)
+  bool sandboxed = false;                        // the deck ran in the sandbox
 };
 
 }  // namespace sphlua::lua

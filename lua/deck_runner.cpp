@@ -1,9 +1,12 @@
 #include "deck_runner.hpp"
 
+#include <fstream>
+
 #include <lua.hpp>
 
 #include "bindings.hpp"
 #include "context.hpp"
+#include "sandbox.hpp"
 
 namespace sphlua::lua {
 
@@ -27,6 +30,7 @@ int traceback_handler(lua_State* L) {
 }
 
 std::string protected_call(lua_State* L, int nargs, int nresults) {
+  const Sandbox::CallbackScope budget(L);  // every callback gets its own instruction budget
   const int function = lua_gettop(L) - nargs;
   lua_pushcfunction(L, traceback_handler);
   lua_insert(L, function);
@@ -42,6 +46,19 @@ std::string protected_call(lua_State* L, int nargs, int nresults) {
 DeckRunner::DeckRunner(DeckConfig config, std::ostream& out)
     : ctx_(std::make_unique<DeckContext>(std::move(config), out)) {}
 
+namespace {
+
+// The first two lines of a deck file: enough for the "-- sphlua: sandbox" marker.
+std::string head_of(const std::string& path) {
+  std::ifstream in(path);
+  std::string first, second;
+  std::getline(in, first);
+  std::getline(in, second);
+  return first + "\n" + second;
+}
+
+}  // namespace
+
 DeckRunner::~DeckRunner() {
   // Lua first: its finalisers release shapes, while the context (and the
   // engines the handles point into) must still exist.
@@ -50,22 +67,38 @@ DeckRunner::~DeckRunner() {
 
 const DeckRecord& DeckRunner::record() const { return ctx_->record; }
 
-void DeckRunner::fail(ErrorKind kind, const std::string& message) {
+void DeckRunner::fail(ErrorKind kind, const std::string& text) {
+  std::string message = text;
+  if (sandbox_ && sandbox_->explain(message)) kind = ErrorKind::Sandbox;
   ctx_->record.deck_error = message;
   throw DeckError(kind, message);
 }
 
 void DeckRunner::run() {
   if (L_) fail(ErrorKind::Usage, "a DeckRunner runs its deck once");
-  L_ = luaL_newstate();
+  const DeckConfig& cfg = ctx_->config;
+  SandboxConfig sandbox = cfg.sandbox;
+  // The deck's own request is read before any of its code runs, so no code of
+  // it ever sees the unrestricted libraries; it can only switch the sandbox on.
+  if (!sandbox.enabled) sandbox.enabled = deck_requests_sandbox(cfg.source.empty() ? head_of(cfg.path) : cfg.source);
+  ctx_->record.sandboxed = sandbox.enabled;
+  if (sandbox.enabled) {
+    sandbox_ = std::make_unique<Sandbox>(sandbox, cfg.path, cfg.out_dir);
+    L_ = sandbox_->new_state();
+  } else {
+    L_ = luaL_newstate();
+    if (L_) open_deck_environment(L_);
+  }
   if (!L_) fail(ErrorKind::Script, "cannot create a Lua state (out of memory)");
-  open_deck_environment(L_);
   ctx_->install(L_);
   register_deck_api(L_);
 
   lua_pushcfunction(L_, traceback_handler);
   // Text only; the chunk name is "@" + the path as given, so messages quote it.
-  const int loaded = luaL_loadfilex(L_, ctx_->config.path.c_str(), "t");
+  const std::string chunk = "@" + cfg.path;
+  const int loaded = cfg.source.empty()
+                         ? luaL_loadfilex(L_, cfg.path.c_str(), "t")
+                         : luaL_loadbufferx(L_, cfg.source.data(), cfg.source.size(), chunk.c_str(), "t");
   if (loaded != LUA_OK) {
     const std::string message = lua_tostring(L_, -1);
     lua_settop(L_, 0);

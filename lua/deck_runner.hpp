@@ -12,6 +12,7 @@ struct lua_State;
 namespace sphlua::lua {
 
 struct DeckContext;
+class Sandbox;
 
 class DeckRunner {
  public:
@@ -32,6 +33,7 @@ class DeckRunner {
   void fail(ErrorKind kind, const std::string& message);
 
   std::unique_ptr<DeckContext> ctx_;
+  std::unique_ptr<Sandbox> sandbox_;  // only for sandboxed decks; outlives L_ (its allocator)
   lua_State* L_ = nullptr;
 };
 

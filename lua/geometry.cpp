@@ -219,7 +219,12 @@ int predicate(lua_State* L) {
 }
 
 int shape_gc(lua_State* L) {
-  if (auto* s = test_handle<ShapeHandle>(L, 1, shape_type)) s->~ShapeHandle();
+  if (auto* s = test_handle<ShapeHandle>(L, 1, shape_type)) {
+    s->~ShapeHandle();
+    // No second destruction, even through debug.getmetatable outside the sandbox.
+    lua_pushnil(L);
+    lua_setmetatable(L, 1);
+  }
   return 0;
 }
 

@@ -47,6 +47,10 @@ void define_type(lua_State* L, const char* type, const char* display, const luaL
   luaL_newmetatable(L, type);
   lua_pushstring(L, display);
   lua_setfield(L, -2, "__display");
+  // getmetatable(handle) must not hand out __gc: calling it by hand would
+  // destroy the C++ object a second time at collection.
+  lua_pushstring(L, display);
+  lua_setfield(L, -2, "__metatable");
   if (meta) luaL_setfuncs(L, meta, 0);
 
   lua_newtable(L);

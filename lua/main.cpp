@@ -2,7 +2,8 @@
 //
 // Exit codes: 0 success; 1 a runtime error in the deck's Lua code (callbacks
 // included) or an internal error; 2 a usage, syntax or option error (nothing
-// ran); 3 a numerical failure of the run (sphlua::RunError).
+// ran); 3 a numerical failure of the run (sphlua::RunError); 4 the sandbox
+// stopped the deck (a refused call or an exceeded bound).
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -12,6 +13,7 @@
 
 #include "api/simulation.hpp"
 #include "deck_runner.hpp"
+#include "sandbox_options.hpp"
 #include "summary.hpp"
 
 namespace {
@@ -26,6 +28,7 @@ struct Arguments {
   std::string out;
   bool dry_run = false;
   bool progress = false;
+  sphlua::lua::SandboxConfig sandbox;
 };
 
 // "v0=20" -> {"v0", "20"}; anything else is a usage error.
@@ -46,6 +49,7 @@ int run(const Arguments& args) {
   cfg.path = args.deck;
   cfg.dry_run = args.dry_run;
   cfg.progress = args.progress;
+  cfg.sandbox = args.sandbox;
   if (!split_assignments(args.assignments, cfg)) return 2;
   const fs::path out_dir = args.out.empty() ? fs::path("out") / fs::path(args.deck).stem() : fs::path(args.out);
   cfg.out_dir = out_dir.string();
@@ -98,6 +102,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", args.out, "output directory (default: out/<deck name>)");
   app.add_flag("--dry-run", args.dry_run, "build the scene, print the pipeline and stop before running");
   app.add_flag("--progress", args.progress, "print a progress line during the run");
+  sphlua::lua::add_sandbox_options(app, args.sandbox);
   app.set_version_flag("--version", std::string("sphlua ") + sphlua::version());
   try {
     app.parse(argc, argv);
@@ -105,6 +110,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);  // prints help, version or the error
     return code == 0 ? 0 : 2;
   }
+  sphlua::lua::apply_sandbox_options(app, args.sandbox);
   try {
     return run(args);
   } catch (const std::exception& e) {

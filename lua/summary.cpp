@@ -28,6 +28,7 @@ nlohmann::json summary_json(const DeckRecord& r) {
   const RunStats stats = r.stats.value_or(RunStats{});
   nlohmann::json j;
   j["deck"] = r.deck;
+  j["sandbox"] = r.sandboxed;
   j["parameters"] = nlohmann::json::object();
   for (const auto& [name, value] : r.parameters) j["parameters"][name] = to_json(value);
   j["wall_time_s"] = stats.wall_time_s;

@@ -79,6 +79,7 @@ DeckOutcome run_deck(const std::string& path, const DeckOptions& options) {
   cfg.overrides = options.overrides;
   cfg.dry_run = options.dry_run;
   cfg.out_dir = options.out_dir;
+  cfg.sandbox = options.sandbox;
   // Relative deck paths are relative to the source tree, as in the messages.
   const fs::path cwd = fs::current_path();
   fs::current_path(SPHLUA_SOURCE_DIR);

@@ -38,6 +38,7 @@ struct DeckOptions {
   std::vector<std::pair<std::string, std::string>> overrides;
   bool dry_run = false;
   std::string out_dir;  // empty: the engine writes nothing
+  sphlua::lua::SandboxConfig sandbox;
 };
 
 inline DeckOptions with(std::vector<std::pair<std::string, std::string>> overrides) {

@@ -1,0 +1,2 @@
+-- A Lua module next to the decks, for require in the sandbox.
+return { answer = 42 }

@@ -1,0 +1,6 @@
+-- Hostile: a callback that never returns.
+local al = sph.material{ name = "al", rho0 = 2700, eos = { kind = "linear", K = 70e9 } }
+local sim = sph.simulation{ dim = 1, max_steps = 4 }
+sim:body{ name = "bar", material = al, shape = sph.segment{ from = 0, to = 0.01 }, dx = 0.001 }
+sim:on_step{ function(s) while true do end end }
+sim:run()

@@ -1,0 +1,2 @@
+-- Hostile: runs a program.
+os.execute("touch /tmp/sphlua-sandbox-pwned")
