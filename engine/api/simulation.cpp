@@ -1,8 +1,10 @@
 // Simulation::create: checks the scene as a whole (each check names the deck
 // option at fault) and picks the engine for the scene's dimension.
 #include <cmath>
+#include <cstdio>
 
 #include "api/engine.hpp"
+#include "materials/eos.hpp"
 
 namespace sphlua {
 
@@ -38,8 +40,24 @@ void validate_material(const MaterialSpec& m) {
     require(std::isfinite(m.strength.hardening) && m.strength.hardening >= 0, "strength.hardening",
             who + "the hardening modulus must be >= 0");
   }
+  // Parameters each in range can still give no usable sound speed (C^2 or
+  // K / rho0 overflowing): the time step and the AV would be inf or NaN.
+  const char* eos_option = m.eos.kind == EosKind::Linear         ? "eos.K"
+                           : m.eos.kind == EosKind::MieGruneisen ? "eos.C"
+                           : m.eos.kind == EosKind::Tait         ? "eos.c0"
+                                                                 : "eos.gamma";
+  const double c2 = std::visit([&](const auto& eos) { return double(eos(m.rho0, 0.0).dpdrho); }, make_eos(m));
+  char c2_text[64];
+  std::snprintf(c2_text, sizeof c2_text, std::isfinite(c2) ? "c^2 = %g" : "c^2 is not a finite number", c2);
+  require(std::isfinite(c2) && c2 > 0, eos_option,
+          who + "the EOS gives no finite, positive sound speed at rho0 (" + c2_text + ")");
+  if (m.strength.kind != StrengthKind::None)
+    require(std::isfinite(c2 + 4.0 / 3.0 * m.strength.mu / m.rho0), "strength.mu",
+            who + "the shear modulus gives no finite sound speed at rho0");
   if (m.strength.kind == StrengthKind::JohnsonCook) {
     const auto& j = m.strength.jc;
+    require(std::isfinite(j.A + j.B + j.n + j.C + j.epsdot0), "strength.A",
+            who + "Johnson-Cook parameters must be finite");
     require(j.A > 0, "strength.A", who + "Johnson-Cook needs A > 0");
     require(j.B >= 0 && j.n > 0, "strength.B", who + "Johnson-Cook needs B >= 0 and n > 0");
     require(j.C >= 0 && j.epsdot0 > 0, "strength.C", who + "Johnson-Cook needs C >= 0 and epsdot0 > 0");
