@@ -11,6 +11,7 @@
 #include <lua.hpp>
 
 #include "errors.hpp"
+#include "sandbox.hpp"
 
 namespace sphlua::lua {
 
@@ -38,10 +39,13 @@ int raise_error(lua_State* L, ErrorKind kind);
 template <FunctionName Name, int (*F)(lua_State*)>
 int guarded(lua_State* L) {
   ErrorKind kind = ErrorKind::Script;
-  try {
-    return F(L);
-  } catch (...) {
-    kind = push_current_exception(L, Name.text);
+  {
+    const Sandbox::BindingScope no_memory_errors(L);  // none may longjmp over F's objects
+    try {
+      return F(L);
+    } catch (...) {
+      kind = push_current_exception(L, Name.text);
+    }
   }
   return raise_error(L, kind);  // no C++ object of F is alive any more
 }

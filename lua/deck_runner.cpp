@@ -30,11 +30,17 @@ int traceback_handler(lua_State* L) {
 }
 
 std::string protected_call(lua_State* L, int nargs, int nresults) {
-  const Sandbox::CallbackScope budget(L);  // every callback gets its own instruction budget
   const int function = lua_gettop(L) - nargs;
   lua_pushcfunction(L, traceback_handler);
   lua_insert(L, function);
-  if (lua_pcall(L, nargs, nresults, function) == LUA_OK) {
+  int status = LUA_OK;
+  {
+    // Every callback gets its own instruction budget, and only its Lua code
+    // may fail to allocate (not this C++ frame around it).
+    const Sandbox::CallbackScope budget(L);
+    status = lua_pcall(L, nargs, nresults, function);
+  }
+  if (status == LUA_OK) {
     lua_remove(L, function);
     return {};
   }

@@ -354,7 +354,7 @@ void* Sandbox::allocate(void* ptr, std::size_t osize, std::size_t nsize) {
     in_use_ -= old;
     return nullptr;
   }
-  if (nsize > old) {
+  if (nsize > old && binding_depth_ == 0) {
     const double limit = config_.memory_mb * 1048576.0 + (memory_tripped_ ? double(kReserve) : 0.0);
     if (double(in_use_ - old) + double(nsize) > limit) {
       memory_tripped_ = true;
@@ -388,6 +388,8 @@ Sandbox::CallbackScope::CallbackScope(lua_State* L) : sandbox_(Sandbox::of(L)), 
   if (!sandbox_) return;
   saved_used_ = sandbox_->used_;
   saved_in_callback_ = sandbox_->in_callback_;
+  saved_binding_depth_ = sandbox_->binding_depth_;
+  sandbox_->binding_depth_ = 0;  // the callback is Lua code: bounded again
   sandbox_->used_ = 0;
   sandbox_->in_callback_ = true;
 }
@@ -396,6 +398,7 @@ Sandbox::CallbackScope::~CallbackScope() {
   if (!sandbox_) return;
   sandbox_->used_ = saved_used_;
   sandbox_->in_callback_ = saved_in_callback_;
+  sandbox_->binding_depth_ = saved_binding_depth_;
   lua_sethook(L_, count_hook, LUA_MASKCOUNT, static_cast<int>(tick(sandbox_->config_)));
 }
 

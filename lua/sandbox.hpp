@@ -47,6 +47,26 @@ class Sandbox {
     lua_State* L_;
     long long saved_used_;
     bool saved_in_callback_;
+    int saved_binding_depth_;
+  };
+
+  // While C++ code of the binding runs, Lua allocations never fail: a memory
+  // error would longjmp over its destructors. The bound is enforced again at
+  // the next allocation of Lua code (a binding call may overshoot it by what
+  // it builds, e.g. the table of s:values()).
+  class BindingScope {
+   public:
+    explicit BindingScope(lua_State* L) : sandbox_(Sandbox::of(L)) {
+      if (sandbox_) ++sandbox_->binding_depth_;
+    }
+    ~BindingScope() {
+      if (sandbox_) --sandbox_->binding_depth_;
+    }
+    BindingScope(const BindingScope&) = delete;
+    BindingScope& operator=(const BindingScope&) = delete;
+
+   private:
+    Sandbox* sandbox_;
   };
 
   // Throws DeckError(Sandbox) if filling `bounds` at `dx` could make more
@@ -77,6 +97,7 @@ class Sandbox {
   bool memory_tripped_ = false;
   long long used_ = 0;  // instructions of the current budget
   bool in_callback_ = false;
+  int binding_depth_ = 0;  // BindingScopes alive (Lua code called back from one resets it)
   std::string violation_;  // the last refusal or exceeded bound
 };
 

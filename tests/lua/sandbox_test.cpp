@@ -86,6 +86,9 @@ TEST_CASE("the sandbox bounds instructions and memory and names the flag to rais
   const auto r = sandboxed("memory_bomb.lua", "--sandbox-memory 64");
   CHECK(r.status == 4);
   CHECK_THAT(r.err, Contains("memory_bomb.lua: sandbox: the deck's Lua memory exceeded its bound of 64 MB (raise it with --sandbox-memory MB)"));
+  const auto h = sandboxed("memory_handles.lua", "--sandbox-memory 16");
+  CHECK(h.status == 4);
+  CHECK_THAT(h.err, Contains("sandbox: the deck's Lua memory exceeded its bound of 16 MB"));
   // A bound flag alone switches the sandbox on.
   const auto b = test::run_sphlua("--sandbox-memory 64 " + dir + "os_execute.lua --dry-run");
   CHECK(b.status == 4);
