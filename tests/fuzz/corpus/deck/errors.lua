@@ -1,0 +1,1 @@
+local sim = sph.simulation{ dim = 1, t_end = 1, viscosity = { alpah = 1 } }
