@@ -12,6 +12,14 @@
 
 namespace sphlua::lua {
 
+// Bounds and switch of the sandbox for untrusted decks (sandbox.hpp).
+struct SandboxConfig {
+  bool enabled = false;                        // --sandbox, or the deck's "-- sphlua: sandbox" line
+  long long instructions = 1'000'000'000;      // per callback and for the top level (--sandbox-instructions)
+  double memory_mb = 1024;                     // the deck's Lua heap (--sandbox-memory)
+  double particles = 1e7;                      // per body (--sandbox-particles)
+};
+
 struct DeckConfig {
   std::string path;                                         // as given: messages quote it
   std::vector<std::pair<std::string, std::string>> overrides;  // name=value, command-line order
@@ -19,6 +27,8 @@ struct DeckConfig {
   bool dry_run = false;                                     // stop at sim:run() after describe()
   bool progress = false;                                    // force output.progress on
   long steps = 0;                                           // > 0: --steps, overrides t_end and max_steps
+  SandboxConfig sandbox;
+  std::string source;  // the deck's text if given here (fuzzer); else read from `path`
 };
 
 // A parameter's value keeps the type of its default (integers stay integers).
@@ -32,6 +42,7 @@ struct DeckRecord {
   std::optional<RunStats> stats;                 // of the last completed run
   std::string run_error;                         // why the last attempted run failed
   std::string deck_error;                        // why the deck failed (possibly after its run)
+  bool sandboxed = false;                        // the deck ran in the sandbox
 };
 
 }  // namespace sphlua::lua

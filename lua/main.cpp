@@ -2,7 +2,8 @@
 //
 // Exit codes: 0 success; 1 a runtime error in the deck's Lua code (callbacks
 // included) or an internal error; 2 a usage, syntax or option error (nothing
-// ran); 3 a numerical failure of the run (sphlua::RunError).
+// ran); 3 a numerical failure of the run (sphlua::RunError); 4 the sandbox
+// stopped the deck (a refused call or an exceeded bound).
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -13,6 +14,7 @@
 #include "api/simulation.hpp"
 #include "parallel/threads.hpp"
 #include "deck_runner.hpp"
+#include "sandbox_options.hpp"
 #include "summary.hpp"
 
 namespace {
@@ -29,6 +31,7 @@ struct Arguments {
   bool progress = false;
   long steps = 0;    // > 0: stop after this many steps (benchmarks)
   int threads = 0;   // > 0: engine threads; 0: OMP_NUM_THREADS or all cores
+  sphlua::lua::SandboxConfig sandbox;
 };
 
 // "v0=20" -> {"v0", "20"}; anything else is a usage error.
@@ -51,6 +54,7 @@ int run(const Arguments& args) {
   cfg.progress = args.progress;
   cfg.steps = args.steps;
   if (args.threads > 0) sphlua::set_threads(args.threads);
+  cfg.sandbox = args.sandbox;
   if (!split_assignments(args.assignments, cfg)) return 2;
   const fs::path out_dir = args.out.empty() ? fs::path("out") / fs::path(args.deck).stem() : fs::path(args.out);
   cfg.out_dir = out_dir.string();
@@ -107,6 +111,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--threads", args.threads, "threads of the engine (default: OMP_NUM_THREADS, else all cores)")
       ->check(CLI::PositiveNumber);
+  sphlua::lua::add_sandbox_options(app, args.sandbox);
   app.set_version_flag("--version", std::string("sphlua ") + sphlua::version());
   try {
     app.parse(argc, argv);
@@ -114,6 +119,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);  // prints help, version or the error
     return code == 0 ? 0 : 2;
   }
+  sphlua::lua::apply_sandbox_options(app, args.sandbox);
   try {
     return run(args);
   } catch (const std::exception& e) {
