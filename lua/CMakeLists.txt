@@ -3,6 +3,7 @@
 add_library(sphlua_lua STATIC
   api.cpp
   bodies.cpp
+  checkpoint_binding.cpp
   boundary.cpp
   context.cpp
   convert.cpp
@@ -11,6 +12,7 @@ add_library(sphlua_lua STATIC
   geometry.cpp
   handles.cpp
   hooks.cpp
+  lua_values.cpp
   materials.cpp
   options.cpp
   params.cpp

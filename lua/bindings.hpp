@@ -42,6 +42,11 @@ int sim_plane(lua_State* L);
 int sim_on_step(lua_State* L);
 void install_hooks(DeckContext& ctx, SimState& sim);
 
+// checkpoint_binding.cpp: sim:checkpoint{...}, and at sim:run() the
+// checkpoint policy and --restart (after the engine exists, before it runs).
+int sim_checkpoint(lua_State* L);
+void setup_checkpoints(DeckContext& ctx, SimState& sim, lua_State* L);
+
 // step_view.cpp: a view over `view`, or over nothing (re-pointed by hooks).
 void push_view(lua_State* L, int sim, StepView* view);
 

@@ -39,6 +39,8 @@ Message describe_current(lua_State* L, const char* function) {
     return {ErrorKind::Option, prefix + "option '" + e.option + "': " + e.what()};
   } catch (const RunError& e) {
     return {ErrorKind::Run, prefix + e.what()};
+  } catch (const OutputError& e) {
+    return {ErrorKind::Output, prefix + e.what()};
   } catch (const std::invalid_argument& e) {  // e.g. a geometry constructor refusing its input
     return {ErrorKind::Option, prefix + e.what()};
   } catch (const std::domain_error& e) {

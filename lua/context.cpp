@@ -37,6 +37,7 @@ int exit_code(ErrorKind kind) {
     case ErrorKind::Syntax:
     case ErrorKind::Option: return 2;
     case ErrorKind::Run: return 3;
+    case ErrorKind::Output: return 4;
     case ErrorKind::Script: return 1;
   }
   return 1;

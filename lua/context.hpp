@@ -46,6 +46,7 @@ struct DeckContext {
   std::vector<MaterialEntry> materials;
   std::vector<std::unique_ptr<SimState>> sims;
   bool dry_run_done = false;
+  bool restart_done = false;  // --restart is applied to the deck's first sim:run()
 
   // The thread running the current build or run call; Lua functions the engine
   // calls back (predicates, hooks) run on it.

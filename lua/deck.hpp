@@ -18,6 +18,7 @@ struct DeckConfig {
   std::string out_dir;                                      // empty: the engine writes no files
   bool dry_run = false;                                     // stop at sim:run() after describe()
   bool progress = false;                                    // force output.progress on
+  std::string restart;                                      // checkpoint to continue the deck's first run from
 };
 
 // A parameter's value keeps the type of its default (integers stay integers).

@@ -13,6 +13,7 @@ enum class ErrorKind {
   Option,  // a bad option, argument or value: caught before anything runs
   Script,  // a runtime error in the deck's own Lua code (including callbacks)
   Run,     // the engine failed numerically (sphlua::RunError)
+  Output,  // the run's output could not be written (sphlua::OutputError)
 };
 
 // Exit codes of the sphlua executable, one per kind (documented in main.cpp).

@@ -1,8 +1,15 @@
-// sphlua DECK.lua [name=value ...] [--out DIR] [--dry-run] [--progress]
+// sphlua DECK.lua [name=value ...] [--out DIR] [--dry-run] [--progress] [--restart FILE]
 //
 // Exit codes: 0 success; 1 a runtime error in the deck's Lua code (callbacks
-// included) or an internal error; 2 a usage, syntax or option error (nothing
-// ran); 3 a numerical failure of the run (sphlua::RunError).
+// included) or an internal error; 2 a usage, syntax or option error, or a
+// refused --restart checkpoint (nothing ran); 3 a numerical failure of the
+// run (sphlua::RunError); 4 the output could not be written (unwritable
+// directory, disk full; earlier output stays readable).
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -26,7 +33,19 @@ struct Arguments {
   std::string out;
   bool dry_run = false;
   bool progress = false;
+  std::string restart;
 };
+
+// An output directory we cannot write to is found before the deck runs, so
+// a long run does not fail at its first snapshot.
+std::string unwritable(const fs::path& dir) {
+  const fs::path probe = dir / (".sphlua_probe." + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) return std::strerror(errno);
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return {};
+}
 
 // "v0=20" -> {"v0", "20"}; anything else is a usage error.
 bool split_assignments(const std::vector<std::string>& in, DeckConfig& cfg) {
@@ -46,6 +65,7 @@ int run(const Arguments& args) {
   cfg.path = args.deck;
   cfg.dry_run = args.dry_run;
   cfg.progress = args.progress;
+  cfg.restart = args.restart;
   if (!split_assignments(args.assignments, cfg)) return 2;
   const fs::path out_dir = args.out.empty() ? fs::path("out") / fs::path(args.deck).stem() : fs::path(args.out);
   cfg.out_dir = out_dir.string();
@@ -59,8 +79,16 @@ int run(const Arguments& args) {
     fs::create_directories(out_dir, ec);
     if (ec) {
       std::cerr << "sphlua: cannot create output directory '" << out_dir.string() << "': " << ec.message() << '\n';
-      return 2;
+      return 4;
     }
+    if (const std::string why = unwritable(out_dir); !why.empty()) {
+      std::cerr << "sphlua: output directory '" << out_dir.string() << "' is not writable: " << why << '\n';
+      return 4;
+    }
+  }
+  if (!args.restart.empty() && !fs::is_regular_file(args.restart)) {
+    std::cerr << "sphlua: --restart: '" << args.restart << "' is not a checkpoint file\n";
+    return 2;
   }
 
   sphlua::lua::DeckRunner runner(cfg, std::cout);
@@ -98,6 +126,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", args.out, "output directory (default: out/<deck name>)");
   app.add_flag("--dry-run", args.dry_run, "build the scene, print the pipeline and stop before running");
   app.add_flag("--progress", args.progress, "print a progress line during the run");
+  app.add_option("--restart", args.restart, "continue from a checkpoint written by sim:checkpoint (same deck and parameters)");
   app.set_version_flag("--version", std::string("sphlua ") + sphlua::version());
   try {
     app.parse(argc, argv);

@@ -245,6 +245,7 @@ int sim_run(lua_State* L) {
   }
 
   install_hooks(ctx, sim);
+  setup_checkpoints(ctx, sim, L);
   ctx.record.run_attempted = true;
   ctx.record.stats.reset();
   ctx.record.run_error.clear();
@@ -260,6 +261,7 @@ int sim_run(lua_State* L) {
     }
     ctx.record.run_error = e.what();
     if (dynamic_cast<const RunError*>(&e)) throw DeckError(ErrorKind::Run, where(L) + "sim:run: " + e.what());
+    if (dynamic_cast<const OutputError*>(&e)) throw DeckError(ErrorKind::Output, where(L) + "sim:run: output failed: " + e.what());
     throw;
   }
   ctx.record.stats = stats;
@@ -360,6 +362,7 @@ void register_simulation(lua_State* L, int sph) {
       {"body", guarded<"sim:body", sim_body>},
       {"plane", guarded<"sim:plane", sim_plane>},
       {"on_step", guarded<"sim:on_step", sim_on_step>},
+      {"checkpoint", guarded<"sim:checkpoint", sim_checkpoint>},
       {"run", guarded<"sim:run", sim_run>},
       {"series", guarded<"sim:series", sim_series>},
       {"state", guarded<"sim:state", sim_state>},

@@ -17,6 +17,15 @@ struct HookEntry {
   std::string site;   // "file:line: " of the sim:on_step call
 };
 
+// sim:checkpoint{...}: when to write checkpoints and the deck's save/restore functions.
+struct CheckpointEntry {
+  bool enabled = false;
+  double every = 0, every_wall = 0;
+  int keep = 2;
+  int save_ref = -2, restore_ref = -2;  // LUA_NOREF unless given
+  std::string site;
+};
+
 struct SimState {
   int id = 0;
   std::string name;
@@ -25,6 +34,7 @@ struct SimState {
   std::map<int, int> material_slot;         // deck material id -> index in scene.materials
   std::vector<std::string> body_sites;      // parallel to scene.bodies
   std::vector<HookEntry> hooks;
+  CheckpointEntry checkpoint;
   // Deck option path (as SceneError::option names it) -> call site that set it.
   std::map<std::string, std::string> option_sites;
   std::unique_ptr<Simulation> engine;       // set by sim:run()

@@ -2,6 +2,7 @@
 // particles, the pair list, the pipeline built for the scene, the
 // integrator, the hooks and the output.
 #pragma once
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +15,10 @@
 namespace sphlua {
 
 class SnapshotWriter;
+class CheckpointWriter;
+class CheckpointReader;
+template <int D>
+class MirrorGhosts;
 
 template <int D>
 class Engine final : public Simulation, private StepView {
@@ -29,6 +34,9 @@ class Engine final : public Simulation, private StepView {
   void add_hook(long every, StepHook hook) override;
   RunStats run() override;
   void advance(long n) override;
+  void set_checkpoints(CheckpointPolicy policy) override;
+  std::string restore(const std::string& path, const CheckpointIdentity& id) override;
+  std::string last_checkpoint() const override { return last_checkpoint_; }
   StepView& state() override { return *this; }
   const std::map<std::string, Series>& series() const override { return series_; }
 
@@ -57,6 +65,12 @@ class Engine final : public Simulation, private StepView {
   void one_step();
   double next_dt() const;
   void check_state() const;
+  void set_guards();
+  // Checkpoints (api/engine_checkpoint.hpp): the whole state between two steps.
+  void maybe_checkpoint();
+  void write_checkpoint();
+  void save_state(CheckpointWriter& w) const;
+  void load_state(const CheckpointReader& r);
   void call_hooks();
   void write_snapshot();
   std::pair<std::size_t, std::size_t> range(const Selection& sel) const;
@@ -77,6 +91,7 @@ class Engine final : public Simulation, private StepView {
   std::unique_ptr<StepContext<D>> ctx_;
   std::map<std::string, ScalarGetter> getters_;
   std::vector<std::string> notes_;  // scene remarks for describe()
+  std::shared_ptr<MirrorGhosts<D>> mirror_;  // null without planes; its ghost sources are state
 
   struct Hook { long every; StepHook fn; };
   std::vector<Hook> hooks_;
@@ -90,6 +105,15 @@ class Engine final : public Simulation, private StepView {
   long pair_evaluations_ = 0;
   bool started_ = false;
   std::string stop_reason_;
+
+  // guards (set_guards, at start)
+  Vec domain_lo_, domain_hi_;
+  double max_speed_ = 0;
+
+  CheckpointPolicy checkpoint_;
+  double next_checkpoint_ = 0;  // simulated time
+  std::chrono::steady_clock::time_point last_checkpoint_wall_;
+  std::string last_checkpoint_;
 };
 
 }  // namespace sphlua

@@ -13,7 +13,9 @@
 #include <sstream>
 
 #include "boundaries/mirror_planes.hpp"
+#include "io/checkpoint.hpp"
 #include "io/progress.hpp"
+#include "particles/field_visit.hpp"
 #include "io/series_csv.hpp"
 #include "io/snapshot_writer.hpp"
 #include "kernels/cubic_spline.hpp"
@@ -134,6 +136,7 @@ void Engine<D>::build_pipeline_with() {
   std::shared_ptr<MirrorGhosts<D>> mirror;
   if (!scene_.planes.empty()) {
     mirror = std::make_shared<MirrorGhosts<D>>(scene_.planes, K::support);
+    mirror_ = mirror;
     pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::Velocity));
   }
   // Combinations that cannot occur (artificial stress without strength,
@@ -299,29 +302,91 @@ double Engine<D>::next_dt() const {
   return dt;
 }
 
+namespace detail {
+inline bool finite_value(double v) { return std::isfinite(v); }
+inline bool finite_value(int) { return true; }
+inline bool finite_value(unsigned char) { return true; }
+template <class M>
+bool finite_value(const M& m) { return m.allFinite(); }
+}  // namespace detail
+
 template <int D>
 void Engine<D>::check_state() const {
-  for (std::size_t i = 0; i < P_.owned; ++i) {
-    const char* bad = nullptr;
-    if (!P_.x[i].allFinite()) bad = "x";
-    else if (!P_.v[i].allFinite()) bad = "v";
-    else if (!std::isfinite(P_.rho[i]) || P_.rho[i] <= 0) bad = "rho";
-    else if (!std::isfinite(P_.e[i])) bad = "e";
-    else if (!std::isfinite(P_.p[i])) bad = "p";
-    if (!bad) continue;
+  auto fail = [&](std::size_t i, const std::string& what) {
     const std::size_t b = static_cast<std::size_t>(P_.body[i]);
     std::ostringstream o;
-    o << "numerical failure at step " << step_ << ", t = " << t_ << ": field '" << bad << "' of particle "
-      << (i - body_begin_[b]) << " of body '" << scene_.bodies[b].name << "' is not finite (or rho <= 0); x = (";
+    o.precision(10);
+    o << "numerical failure at step " << step_ << ", t = " << t_ << ": particle " << (i - body_begin_[b])
+      << " of body '" << scene_.bodies[b].name << "': " << what << "; x = (";
     for (int d = 0; d < D; ++d) o << (d ? ", " : "") << P_.x[i][d];
+    o << "), v = (";
+    for (int d = 0; d < D; ++d) o << (d ? ", " : "") << P_.v[i][d];
     o << ")";
     throw RunError(o.str());
+  };
+  // Every field, so that a NaN born in a rate or the stress (a, S, L, ...) is
+  // caught the step it appears, naming the field, not steps later in x.
+  visit_fields(P_, [&](const char* name, const auto& f) {
+    for (std::size_t i = 0; i < P_.owned; ++i)
+      if (!detail::finite_value(f[i])) fail(i, std::string("field '") + name + "' is not finite (NaN or Inf)");
+  });
+  for (std::size_t i = 0; i < P_.owned; ++i)
+    if (!(P_.rho[i] > 0)) fail(i, "field 'rho' is not positive (rho = " + std::to_string(P_.rho[i]) + ")");
+  for (std::size_t i = 0; i < P_.owned; ++i) {
+    bool inside = true;
+    for (int d = 0; d < D; ++d) inside = inside && P_.x[i][d] >= domain_lo_[d] && P_.x[i][d] <= domain_hi_[d];
+    if (!inside) {
+      std::ostringstream o;
+      o << "field 'x' left the domain [(";
+      for (int d = 0; d < D; ++d) o << (d ? ", " : "") << domain_lo_[d];
+      o << "), (";
+      for (int d = 0; d < D; ++d) o << (d ? ", " : "") << domain_hi_[d];
+      o << ")]" << (scene_.guards.domain_given ? "" : " (the default: the initial bounding box grown by 100 of its sizes; set sph.simulation{ domain = ... } if this is physical)");
+      fail(i, o.str());
+    }
+    if (max_speed_ > 0 && P_.v[i].norm() > max_speed_) {
+      std::ostringstream o;
+      o << "field 'v': speed " << P_.v[i].norm() << " exceeds max_speed = " << max_speed_
+        << (scene_.guards.max_speed > 0 ? "" : " (the default: 100 x the largest initial speed or sound speed; set sph.simulation{ max_speed = ... } if this is physical)");
+      fail(i, o.str());
+    }
   }
   if (!(dt_ > 0) || !std::isfinite(dt_) || (dt_first_ > 0 && dt_ < 1e-6 * dt_first_)) {
     std::ostringstream o;
-    o << "time step collapsed at step " << step_ << ", t = " << t_ << ": dt = " << dt_ << " (first dt " << dt_first_ << ")";
+    o << "time step collapsed at step " << step_ << ", t = " << t_ << ": dt = " << dt_ << " (first dt " << dt_first_
+      << ", the limit is 1e-6 of it)";
     throw RunError(o.str());
   }
+}
+
+// The default bounds are generous on purpose: they must never stop a
+// physical run, only a runaway. A particle flung out by an instability
+// accelerates without bound and crosses 100 x any physical speed within a
+// few steps; in an impact the particle speeds stay of the order of the
+// impact speed and below the sound speed of the compressed material. The
+// domain holds everything that moves no faster than twice the fastest
+// initial particle for the whole run, plus 100 scene sizes.
+template <int D>
+void Engine<D>::set_guards() {
+  const auto& g = scene_.guards;
+  double v0 = 0, c0 = 0;
+  for (std::size_t i = 0; i < P_.owned; ++i) {
+    v0 = std::max(v0, static_cast<double>(P_.v[i].norm()));
+    c0 = std::max(c0, static_cast<double>(P_.c[i]));
+  }
+  max_speed_ = g.max_speed > 0 ? g.max_speed : 100.0 * std::max(v0, c0);
+  if (g.domain_given) {
+    for (int d = 0; d < D; ++d) { domain_lo_[d] = g.domain_min[d]; domain_hi_[d] = g.domain_max[d]; }
+    return;
+  }
+  Vec lo = P_.x[0], hi = P_.x[0];
+  for (std::size_t i = 0; i < P_.owned; ++i) { lo = lo.cwiseMin(P_.x[i]); hi = hi.cwiseMax(P_.x[i]); }
+  double size = 0;
+  for (int d = 0; d < D; ++d) size = std::max(size, static_cast<double>(hi[d] - lo[d]));
+  for (std::size_t i = 0; i < P_.owned; ++i) size = std::max(size, static_cast<double>(P_.h[i]));
+  const double travel = scene_.t_end > 0 ? 2.0 * v0 * scene_.t_end : 0.0;
+  const double margin = 100.0 * size + travel;
+  for (int d = 0; d < D; ++d) { domain_lo_[d] = lo[d] - margin; domain_hi_[d] = hi[d] + margin; }
 }
 
 template <int D>
@@ -330,18 +395,24 @@ void Engine<D>::start() {
   started_ = true;
   if (!scene_.output.dir.empty()) {
     const auto t0 = Clock::now();
-    std::filesystem::create_directories(scene_.output.dir);
-    writer_ = std::make_unique<SnapshotWriter>(scene_.output.dir, scene_.output.name, D);
+    try {
+      writer_ = std::make_unique<SnapshotWriter>(scene_.output.dir, scene_.output.name, D);
+    } catch (const std::runtime_error& e) {
+      throw OutputError(e.what());
+    }
     add_time("output", seconds_since(t0));
   }
   integrator_.start(pipe_, *ctx_);
   pair_evaluations_ += static_cast<long>(pairs_.pairs.size());
   dt_ = next_dt();
   dt_first_ = dt_;
+  set_guards();
   check_state();
   call_hooks();
   write_snapshot();
   next_snapshot_ = scene_.output.snapshot_every;
+  next_checkpoint_ = checkpoint_.every;
+  last_checkpoint_wall_ = Clock::now();
 }
 
 template <int D>
@@ -361,6 +432,7 @@ void Engine<D>::one_step() {
     write_snapshot();
     while (next_snapshot_ <= t_ * (1 + 1e-12)) next_snapshot_ += scene_.output.snapshot_every;
   }
+  maybe_checkpoint();
 }
 
 template <int D>
@@ -410,7 +482,11 @@ void Engine<D>::write_snapshot() {
       out.push_back(std::move(f));
     } else if (getters_.count(w)) scal(w);
   }
-  writer_->write(step_, t_, out);
+  try {
+    writer_->write(step_, t_, out, &series_);
+  } catch (const std::runtime_error& e) {
+    throw OutputError(e.what());
+  }
   add_time("output", seconds_since(t0));
 }
 
@@ -438,9 +514,13 @@ RunStats Engine<D>::run() {
   const auto t_out = Clock::now();
   if (scene_.output.snapshot_every <= 0 || t_ > 0) write_snapshot();
   if (writer_) {
-    writer_->write_series(series_);
-    writer_->close();
-    write_series_csv(scene_.output.dir + "/" + scene_.output.name + "_series.csv", series_);
+    try {
+      writer_->write_series(series_);
+      writer_->close();
+      write_series_csv(scene_.output.dir + "/" + scene_.output.name + "_series.csv", series_);
+    } catch (const std::runtime_error& e) {
+      throw OutputError(e.what());
+    }
   }
   add_time("output", seconds_since(t_out));
 
@@ -604,3 +684,5 @@ void Engine<D>::record(const std::string& name, double value) {
 }
 
 }  // namespace sphlua
+
+#include "api/engine_checkpoint.hpp"

@@ -132,6 +132,16 @@ struct OutputSpec {
   bool progress = false;              // progress line on stderr
 };
 
+// Stability guards beyond NaN/Inf and time-step collapse (README "When
+// things go wrong"). A particle outside the domain or faster than max_speed
+// stops the run as a numerical failure.
+struct GuardSpec {
+  bool domain_given = false;  // false: the initial bounding box grown on each side by 100 of its
+                              // sizes plus twice the distance the fastest initial particle covers by t_end
+  Vec3 domain_min{0, 0, 0}, domain_max{0, 0, 0};
+  double max_speed = 0.0;     // 0: 100 x max(largest initial speed, largest initial sound speed)
+};
+
 struct SceneSpec {
   int dim = 0;
   KernelKind kernel = KernelKind::CubicSpline;
@@ -151,6 +161,7 @@ struct SceneSpec {
   std::vector<MaterialSpec> materials;
   std::vector<BodySpec> bodies;
   OutputSpec output;
+  GuardSpec guards;
 };
 
 }  // namespace sphlua

@@ -24,6 +24,30 @@ struct RunError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The run's output could not be written (unwritable directory, disk full):
+// the message names the file; earlier output stays readable.
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Who wrote a checkpoint. A restart must present the same identity: the
+// engine refuses a checkpoint of another deck or parameter set (and of
+// another engine version, dimension or particle count) with CheckpointError.
+struct CheckpointIdentity {
+  std::string deck_hash;  // of the deck's source text
+  std::string params;     // the parameter values after overrides, one "name=value" per line
+};
+
+// When and where checkpoints are written (io/checkpoint.hpp has the format).
+struct CheckpointPolicy {
+  double every = 0;       // simulated time between checkpoints; 0: none by simulated time
+  double every_wall = 0;  // wall-clock seconds between checkpoints; 0: none by wall time
+  int keep = 2;           // the newest `keep` checkpoint files are kept, older ones removed
+  CheckpointIdentity id;
+  // Bytes stored with each checkpoint and handed back by restore() (the deck's Lua values).
+  std::function<std::string()> user_state;
+};
+
 // Which particles a reduction or a field read covers.
 struct Selection {
   int body = -1;       // -1: all bodies
@@ -97,6 +121,17 @@ class Simulation {
   virtual RunStats run() = 0;
   // Advances exactly n steps (tests).
   virtual void advance(long n) = 0;
+
+  // Checkpoints are written to <output.dir>/checkpoints/<name>_<step>.ckpt
+  // (needs an output directory). Call before run().
+  virtual void set_checkpoints(CheckpointPolicy policy) = 0;
+  // Before run(): continues from the checkpoint at `path`, which must carry
+  // identity `id` and this scene's version, dimension and particle count
+  // (CheckpointError otherwise, or for a damaged file). The output continues
+  // after the checkpoint's last snapshot. Returns the policy's user_state bytes.
+  virtual std::string restore(const std::string& path, const CheckpointIdentity& id) = 0;
+  // Path of the newest checkpoint this run wrote ("" if none).
+  virtual std::string last_checkpoint() const = 0;
 
   virtual StepView& state() = 0;
   virtual const std::map<std::string, Series>& series() const = 0;

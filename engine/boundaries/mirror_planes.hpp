@@ -45,6 +45,12 @@ class MirrorGhosts {
     }
   }
   bool empty() const { return planes_.empty(); }
+  // Which owned particle and plane each ghost mirrors: state between steps
+  // (the work pass syncs ghost velocities through it before the rebuild),
+  // hence saved in checkpoints.
+  const std::vector<int>& sources() const { return src_; }
+  const std::vector<int>& source_planes() const { return plane_of_; }
+  void set_sources(std::vector<int> src, std::vector<int> plane) { src_ = std::move(src); plane_of_ = std::move(plane); }
   std::size_t planes() const { return planes_.size(); }
 
   // Particles that crossed a plane in the drift are put back by specular

@@ -3,7 +3,13 @@
 #include <fmt/format.h>
 #include <hdf5.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -102,9 +108,68 @@ class H5Ops {
 
 bool valid_link_name(const std::string& s) { return !s.empty() && s != "." && s.find('/') == std::string::npos; }
 
+
+// errno after a failed HDF5 call still tells a full disk from a permission
+// problem (the sec2 driver leaves it set); HDF5's own stack says neither.
+std::string os_reason() {
+  const int err = errno;
+  if (err == 0) return {};
+  return std::string(" (") + std::strerror(err) + ")";
+}
+
+void fsync_path(const std::string& path, bool directory) {
+  const int fd = ::open(path.c_str(), (directory ? O_RDONLY | O_DIRECTORY : O_RDWR) | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+// Builds an HDF5 file under a temporary name, closes it, syncs it and renames
+// it over `path`: a reader, a kill or a full disk sees the old file or the
+// new one, never a torn one. `fill(file, h5)` writes the content.
+template <class Fill>
+void write_h5_atomic(const std::string& path, Fill fill) {
+  const H5Ops h5(path);
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  errno = 0;
+  const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (f < 0) h5.fail("cannot create " + tmp + os_reason() + " (permissions? disk full?)");
+  try {
+    fill(f, h5);
+  } catch (const std::exception& e) {
+    const std::string why = os_reason();
+    H5Fclose(f);
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(e.what() + why);
+  }
+  errno = 0;
+  if (H5Fclose(f) < 0) {
+    const std::string why = os_reason();
+    ::unlink(tmp.c_str());
+    h5.fail("cannot write " + tmp + why + " (disk full?)");
+  }
+  fsync_path(tmp, false);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = os_reason();
+    ::unlink(tmp.c_str());
+    h5.fail("cannot rename " + tmp + " to the file" + why);
+  }
+}
+
+bool snapshot_file_name(const std::string& name, long& seq) {
+  if (name.size() < 9 || name.compare(name.size() - 3, 3, ".h5") != 0) return false;
+  const std::string digits = name.substr(0, name.size() - 3);
+  if (digits.find_first_not_of("0123456789") != std::string::npos) return false;
+  seq = std::stol(digits);
+  return true;
+}
+
 }  // namespace
 
-SnapshotWriter::SnapshotWriter(std::string dir, std::string name, int dim) : name_(std::move(name)), dim_(dim) {
+SnapshotWriter::SnapshotWriter(std::string dir, std::string name, int dim) : SnapshotWriter(dir, name, dim, {}) {}
+
+SnapshotWriter::SnapshotWriter(std::string dir, std::string name, int dim, SnapshotIndex resume)
+    : name_(std::move(name)), dim_(dim) {
   if (dim_ < 1 || dim_ > 3) throw std::invalid_argument(fmt::format("SnapshotWriter: dim must be 1, 2 or 3 (got {})", dim_));
   if (!valid_link_name(name_) || name_ == "..")
     throw std::invalid_argument("SnapshotWriter: output name '" + name_ + "' must be a plain file stem");
@@ -116,41 +181,40 @@ SnapshotWriter::SnapshotWriter(std::string dir, std::string name, int dim) : nam
     throw std::runtime_error("cannot create output directory " + dir + ": " +
                              (ec ? ec.message() : std::string("not a directory")));
   const std::filesystem::path d(dir);
+  dir_ = dir;
   h5_file_ = name_ + ".h5";
+  snap_dir_ = name_ + "_snapshots";
   h5_path_ = (d / h5_file_).string();
   xdmf_path_ = (d / (name_ + ".xdmf")).string();
+  next_seq_ = resume.next_seq;
+  index_ = std::move(resume.entries);
+  series_ = std::move(resume.series);
 
   // We report errors ourselves, with the path; HDF5's stack dump on stderr
   // would only bury the message.
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const H5Ops h5(h5_path_);
-  file_ = H5Fcreate(h5_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) h5.fail("cannot create file (permissions? file open elsewhere?)");
-  try {
-    h5.attribute(file_, "dim", H5T_STD_I32LE, H5T_NATIVE_INT, dim_, "/");
-    h5.attribute_string(file_, "sphlua_version", SPHLUA_VERSION, "/");
-    h5.group(file_, "snapshots", "/snapshots");
-    h5.check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "cannot flush");
-    write_xdmf();  // valid (empty) index from the start; also checks the directory is writable
-  } catch (...) {
-    H5Fclose(file_);
-    file_ = -1;
-    throw;
+  std::filesystem::create_directories(d / snap_dir_, ec);
+  if (ec) throw std::runtime_error("cannot create snapshot directory " + (d / snap_dir_).string() + ": " + ec.message());
+  // Snapshot files this run will not list (a previous run's, or those a
+  // killed run wrote after the checkpoint a restart resumes from) go, so the
+  // folder holds exactly the snapshots the index names.
+  for (const auto& entry : std::filesystem::directory_iterator(d / snap_dir_, ec)) {
+    long seq = 0;
+    if (snapshot_file_name(entry.path().filename().string(), seq) && seq >= next_seq_)
+      std::filesystem::remove(entry.path(), ec);
   }
+  write_master();  // a valid (possibly empty) index from the start; also checks the directory is writable
+  open_ = true;
 }
 
-SnapshotWriter::~SnapshotWriter() {
-  try {
-    close();
-  } catch (...) {
-  }
-}
+SnapshotWriter::~SnapshotWriter() = default;
 
 void SnapshotWriter::check_open() const {
-  if (file_ < 0) throw std::logic_error("SnapshotWriter: " + h5_path_ + " is already closed");
+  if (!open_) throw std::logic_error("SnapshotWriter: " + h5_path_ + " is already closed");
 }
 
-void SnapshotWriter::write(long step, double time, const std::vector<FieldData>& fields) {
+void SnapshotWriter::write(long step, double time, const std::vector<FieldData>& fields,
+                           const std::map<std::string, Series>* series) {
   check_open();
   // Validate everything first so that a malformed call writes nothing.
   long n = -1;
@@ -171,79 +235,84 @@ void SnapshotWriter::write(long step, double time, const std::vector<FieldData>&
   }
   if (!x || x->components != dim_)
     throw std::invalid_argument(fmt::format("SnapshotWriter: fields must include positions 'x' with {} components", dim_));
+  if (series) check_series(*series);
 
   std::vector<double> pos3(static_cast<size_t>(n) * 3, 0.0);
   for (long i = 0; i < n; ++i)
     for (int c = 0; c < dim_; ++c) pos3[static_cast<size_t>(i * 3 + c)] = x->data[static_cast<size_t>(i * dim_ + c)];
 
   // The sequence number is taken even if writing fails, so a retry does not
-  // collide with a half-written group.
+  // collide with a half-written file.
   const std::string seq = fmt::format("{:06d}", next_seq_++);
-  const std::string where = "/snapshots/" + seq;
-  const H5Ops h5(h5_path_);
-  {
-    H5Handle g(h5.check_id(H5Gcreate2(file_, where.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                           "cannot create group " + where),
-               H5Gclose);
+  const std::string path = (std::filesystem::path(dir_) / snap_dir_ / (seq + ".h5")).string();
+  write_h5_atomic(path, [&](hid_t file, const H5Ops& h5) {
     const long long step_ll = step, n_ll = n;
-    h5.attribute(g.get(), "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, time, where);
-    h5.attribute(g.get(), "step", H5T_STD_I64LE, H5T_NATIVE_LLONG, step_ll, where);
-    h5.attribute(g.get(), "particles", H5T_STD_I64LE, H5T_NATIVE_LLONG, n_ll, where);
+    h5.attribute(file, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, time, "/");
+    h5.attribute(file, "step", H5T_STD_I64LE, H5T_NATIVE_LLONG, step_ll, "/");
+    h5.attribute(file, "particles", H5T_STD_I64LE, H5T_NATIVE_LLONG, n_ll, "/");
+    h5.attribute(file, "dim", H5T_STD_I32LE, H5T_NATIVE_INT, dim_, "/");
     for (const auto& f : fields)
-      h5.dataset(g.get(), f.name, f.data.data(), static_cast<hsize_t>(n), static_cast<hsize_t>(f.components),
-                 where + "/" + f.name);
-    h5.dataset(g.get(), "position3", pos3.data(), static_cast<hsize_t>(n), 3, where + "/position3");
-  }
-  h5.check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "cannot flush after " + where);
+      h5.dataset(file, f.name, f.data.data(), static_cast<hsize_t>(n), static_cast<hsize_t>(f.components), "/" + f.name);
+    h5.dataset(file, "position3", pos3.data(), static_cast<hsize_t>(n), 3, "/position3");
+  });
 
   XdmfSnapshot entry{seq, time, n, {}};
   for (const auto& f : fields) entry.fields.push_back({f.name, f.components});
   index_.push_back(std::move(entry));
-  write_xdmf();
+  if (series) series_ = *series;
+  write_master();
 }
 
-void SnapshotWriter::write_series(const std::map<std::string, Series>& series) {
-  check_open();
+void SnapshotWriter::check_series(const std::map<std::string, Series>& series) const {
   for (const auto& [name, s] : series)
     if (s.t.size() != s.value.size())
       throw std::invalid_argument(
           fmt::format("SnapshotWriter: series '{}' has {} times but {} values", name, s.t.size(), s.value.size()));
-
-  const H5Ops h5(h5_path_);
-  const htri_t have = H5Lexists(file_, "series", H5P_DEFAULT);
-  h5.check(have, "cannot look up /series");
-  H5Handle root(have > 0 ? h5.check_id(H5Gopen2(file_, "series", H5P_DEFAULT), "cannot open /series")
-                         : h5.check_id(H5Gcreate2(file_, "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                                       "cannot create /series"),
-                H5Gclose);
-  std::set<std::string> used;
-  for (const auto& [name, s] : series) {
-    // Series names are free text from the deck; group names cannot hold '/'.
-    std::string key = name;
-    for (char& c : key)
-      if (c == '/') c = '_';
-    if (key.empty() || key == "." || key == "..") key = "_" + key;
-    for (int k = 2; used.count(key); ++k) key = fmt::format("{}~{}", key, k);
-    used.insert(key);
-
-    const std::string where = "/series/" + key;
-    const htri_t exists = H5Lexists(root.get(), key.c_str(), H5P_DEFAULT);
-    h5.check(exists, "cannot look up " + where);
-    if (exists > 0) h5.check(H5Ldelete(root.get(), key.c_str(), H5P_DEFAULT), "cannot replace " + where);
-    H5Handle g = h5.group(root.get(), key, where);
-    h5.attribute_string(g.get(), "name", name, where);
-    h5.dataset(g.get(), "t", s.t.data(), s.t.size(), 1, where + "/t");
-    h5.dataset(g.get(), "value", s.value.data(), s.value.size(), 1, where + "/value");
-  }
-  h5.check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "cannot flush after writing /series");
 }
 
-void SnapshotWriter::close() {
-  if (file_ < 0) return;
-  const hid_t f = file_;
-  file_ = -1;
-  H5Ops(h5_path_).check(H5Fclose(f), "cannot close file");
+void SnapshotWriter::write_series(const std::map<std::string, Series>& series) {
+  check_open();
+  check_series(series);
+  series_ = series;
+  write_master();
 }
+
+void SnapshotWriter::write_master() {
+  write_h5_atomic(h5_path_, [&](hid_t file, const H5Ops& h5) {
+    h5.attribute(file, "dim", H5T_STD_I32LE, H5T_NATIVE_INT, dim_, "/");
+    h5.attribute_string(file, "sphlua_version", SPHLUA_VERSION, "/");
+    {
+      H5Handle snaps = h5.group(file, "snapshots", "/snapshots");
+      for (const auto& e : index_) {
+        const std::string target = snap_dir_ + "/" + e.group + ".h5";
+        h5.check(H5Lcreate_external(target.c_str(), "/", snaps.get(), e.group.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+                 "cannot link /snapshots/" + e.group + " to " + target);
+      }
+    }
+    H5Handle root = h5.group(file, "series", "/series");
+    std::set<std::string> used;
+    for (const auto& [name, s] : series_) {
+      // Series names are free text from the deck; group names cannot hold '/'.
+      std::string key = name;
+      for (char& c : key)
+        if (c == '/') c = '_';
+      if (key.empty() || key == "." || key == "..") key = "_" + key;
+      for (int k = 2; used.count(key); ++k) key = fmt::format("{}~{}", key, k);
+      used.insert(key);
+      const std::string where = "/series/" + key;
+      H5Handle g = h5.group(root.get(), key, where);
+      h5.attribute_string(g.get(), "name", name, where);
+      h5.dataset(g.get(), "t", s.t.data(), s.t.size(), 1, where + "/t");
+      h5.dataset(g.get(), "value", s.value.data(), s.value.size(), 1, where + "/value");
+    }
+  });
+  write_xdmf();
+  fsync_path(dir_, true);
+}
+
+SnapshotIndex SnapshotWriter::index() const { return {next_seq_, index_, series_}; }
+
+void SnapshotWriter::close() { open_ = false; }
 
 void SnapshotWriter::write_xdmf() const { write_text_atomic(xdmf_path_, xdmf_document(h5_file_, name_, dim_, index_)); }
 

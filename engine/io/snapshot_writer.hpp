@@ -1,21 +1,26 @@
-// Particle snapshots and time series in one HDF5 file, plus an XDMF index
-// for ParaView. HDF5 types stay out of this header.
+// Particle snapshots and time series in HDF5, plus an XDMF index for
+// ParaView. HDF5 types stay out of this header.
 //
-// <dir>/<name>.h5:
-//   /                       attributes dim (int), sphlua_version (string)
-//   /snapshots/NNNNNN       NNNNNN = 0-based sequence number, 6 digits (more
-//                           past 999999); attributes time (double),
-//                           step (int64), particles (int64)
-//     <field>               float64 [n] (1 component) or [n, components]
-//     position3             float64 [n, 3]: field "x" padded with zeros
+// Every file is written whole under a temporary name, synced and renamed into
+// place, and never modified afterwards: a kill, a full disk or a failing
+// write at any moment leaves the earlier snapshots and the previous index
+// readable (HDF5 files updated in place can be left unreadable by a write
+// that fails half-way). Nothing stays open between writes, so the output can
+// be read while a run is going.
+//
+// <dir>/<name>_snapshots/NNNNNN.h5   one snapshot, NNNNNN = 0-based sequence
+//                         number, 6 digits (more past 999999); attributes on /:
+//                         time (double), step (int64), particles (int64), dim
+//     <field>             float64 [n] (1 component) or [n, components]
+//     position3           float64 [n, 3]: field "x" padded with zeros
+// <dir>/<name>.h5         the index, rewritten after each snapshot:
+//   /                     attributes dim (int), sphlua_version (string)
+//   /snapshots/NNNNNN     external link to / of <name>_snapshots/NNNNNN.h5, so
+//                         f["/snapshots/000003/rho"] reads through it (h5py,
+//                         ParaView and the HDF5 API follow external links)
 //   /series/<name>/t, value float64 [samples]; attribute name = the series
-//                           name as recorded ('/' becomes '_' in the group name)
-// <dir>/<name>.xdmf: see io/xdmf.hpp; rewritten atomically after each snapshot.
-//
-// The file is flushed after every snapshot and series write, so a crash
-// loses at most the snapshot being written. It stays open (and, with HDF5's
-// default file locking, locked) until close(): to read it while a run is
-// going, set HDF5_USE_FILE_LOCKING=FALSE in the reader's environment.
+//                         name as recorded ('/' becomes '_' in the group name)
+// <dir>/<name>.xdmf: see io/xdmf.hpp; rewritten atomically with the index.
 #pragma once
 #include <cstdint>
 #include <map>
@@ -33,13 +38,24 @@ struct FieldData {
   std::vector<double> data;  // row-major n x components; integer fields as double
 };
 
+// What a writer has written: enough to resume it after a restart.
+struct SnapshotIndex {
+  long next_seq = 0;
+  std::vector<XdmfSnapshot> entries;
+  std::map<std::string, Series> series;
+};
+
 class SnapshotWriter {
  public:
-  // Creates `dir` (and parents) if needed and truncates <dir>/<name>.h5.
+  // Creates `dir` (and parents) if needed and starts an empty index in
+  // <dir>/<name>.h5, removing snapshot files of an earlier run.
   // Throws std::invalid_argument for a bad dim or name, std::runtime_error
   // naming the path for anything the file system or HDF5 refuses.
   SnapshotWriter(std::string dir, std::string name, int dim);
-  ~SnapshotWriter();  // closes, swallowing errors: call close() to see them
+  // Continues the index `resume` (from index() of an earlier writer): its
+  // snapshot files are kept, later ones (sequence >= resume.next_seq) removed.
+  SnapshotWriter(std::string dir, std::string name, int dim, SnapshotIndex resume);
+  ~SnapshotWriter();
   SnapshotWriter(const SnapshotWriter&) = delete;
   SnapshotWriter& operator=(const SnapshotWriter&) = delete;
 
@@ -47,11 +63,14 @@ class SnapshotWriter {
   // same particle count. Names must be non-empty, unique, free of '/', and
   // not "position3". std::invalid_argument for malformed fields (nothing is
   // written), std::runtime_error for I/O failures.
-  void write(long step, double time, const std::vector<FieldData>& fields);
-  // Writes (or replaces) every series given under /series.
+  // `series`, if given, replaces the series the index holds.
+  void write(long step, double time, const std::vector<FieldData>& fields,
+             const std::map<std::string, Series>* series = nullptr);
+  // Replaces the series under /series with `series`.
   void write_series(const std::map<std::string, Series>& series);
-  // Closes the file; idempotent. Writing after close throws std::logic_error.
+  // Ends writing; idempotent. Writing after close throws std::logic_error.
   void close();
+  SnapshotIndex index() const;
 
   const std::string& h5_path() const { return h5_path_; }
   const std::string& xdmf_path() const { return xdmf_path_; }
@@ -59,14 +78,18 @@ class SnapshotWriter {
 
  private:
   void check_open() const;
+  void check_series(const std::map<std::string, Series>& series) const;
+  void write_master();
   void write_xdmf() const;
 
-  std::string h5_file_;  // "<name>.h5", as the XDMF refers to it
-  std::string h5_path_, xdmf_path_, name_;
+  std::string h5_file_;   // "<name>.h5", as the XDMF refers to it
+  std::string snap_dir_;  // "<name>_snapshots", relative to dir_
+  std::string dir_, h5_path_, xdmf_path_, name_;
   int dim_;
-  std::int64_t file_ = -1;  // hid_t
+  bool open_ = false;
   long next_seq_ = 0;
   std::vector<XdmfSnapshot> index_;
+  std::map<std::string, Series> series_;
 };
 
 }  // namespace sphlua

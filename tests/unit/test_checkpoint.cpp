@@ -1,0 +1,174 @@
+// Checkpoint and restart: a run restored from a checkpoint after k steps
+// continues bitwise as the uninterrupted run. The comparison is between the
+// checkpoint files both runs write at the same later step: a checkpoint holds
+// every allocated field (owned and ghost), the pair list and per-pair state,
+// contact states, schedules and series, so equal files mean equal states.
+#include <catch2/catch.hpp>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "api/simulation.hpp"
+#include "geometry/shape.hpp"
+#include "io/checkpoint.hpp"
+
+using namespace sphlua;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::random_device rd;
+    path = fs::temp_directory_path() / ("sphlua_ckpt_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Two 2-D blocks colliding next to a wall with every effect that brings
+// state of its own: strength (S, L, eps_p), AV with the Morris-Monaghan
+// switch (alpha_av, Pi_ij), the conservative correction, artificial stress,
+// XSPH, compression-only contact (per-pair activity, contact states) and a
+// mirror plane (ghost particles and their sources).
+SceneSpec busy_scene(const std::string& dir) {
+  SceneSpec s;
+  s.dim = 2;
+  s.dt = 2e-8;
+  s.max_steps = 1000;
+  s.viscosity.av_switch = AvSwitch::MorrisMonaghan;
+  s.correction.kind = CorrectionKind::ShawReid;
+  s.correction.form = CorrectionForm::Conservative;
+  s.artificial_stress.enabled = true;
+  s.xsph.enabled = true;
+  MaterialSpec m;
+  m.name = "steel";
+  m.rho0 = 7850;
+  m.eos.K = 160e9;
+  m.strength.kind = StrengthKind::VonMises;
+  m.strength.mu = 80e9;
+  m.strength.yield = 0.3e9;
+  s.materials.push_back(m);
+  const double dx = 0.5e-3;
+  for (int k = 0; k < 2; ++k) {
+    BodySpec b;
+    b.name = k == 0 ? "lower" : "upper";
+    b.dx = dx;
+    const double y0 = k == 0 ? 0.25e-3 : 4.25e-3;
+    b.x = lattice_fill(*make_rectangle({-2e-3, y0, 0}, {2e-3, y0 + 4e-3, 0}), 2, dx);
+    b.v.assign(b.x.size(), {k == 0 ? 0.0 : 30.0, k == 0 ? 0.0 : -300.0, 0});
+    s.bodies.push_back(b);
+  }
+  s.planes.push_back({"floor", {0, 0, 0}, {0, 1, 0}, PlaneKind::FreeSlip});
+  s.output.dir = dir;
+  s.output.name = "busy";
+  return s;
+}
+
+CheckpointPolicy every_step(const std::string& params = "v0=300\n") {
+  CheckpointPolicy p;
+  p.every = 2e-8;  // every step
+  p.keep = 1000;
+  p.id = {"deckhash", params};
+  return p;
+}
+
+fs::path ckpt(const fs::path& dir, long step) {
+  char b[64];
+  std::snprintf(b, sizeof b, "busy_%09ld.ckpt", step);
+  return dir / "checkpoints" / b;
+}
+
+}  // namespace
+
+TEST_CASE("checkpoint: a restored run continues bitwise as the uninterrupted one", "[checkpoint]") {
+  TempDir a, b;
+  const long k = 60, m = 100;  // the blocks are in contact from step ~10
+  {
+    auto run = Simulation::create(busy_scene(a.path.string()));
+    run->set_checkpoints(every_step());
+    run->advance(m);
+  }
+  REQUIRE(fs::exists(ckpt(a.path, k)));
+  REQUIRE(fs::exists(ckpt(a.path, m)));
+  CHECK(slurp(ckpt(a.path, k)) != slurp(ckpt(a.path, m)));  // the state does change
+
+  auto resumed = Simulation::create(busy_scene(b.path.string()));
+  resumed->set_checkpoints(every_step());
+  resumed->restore(ckpt(a.path, k).string(), {"deckhash", "v0=300\n"});
+  CHECK(resumed->state().step() == k);
+  resumed->advance(m - k);
+  REQUIRE(fs::exists(ckpt(b.path, m)));
+  CHECK(slurp(ckpt(b.path, m)) == slurp(ckpt(a.path, m)));
+  CHECK(!fs::exists(ckpt(b.path, k)));  // it did not start over
+}
+
+TEST_CASE("checkpoint: keep prunes old files, user bytes round-trip", "[checkpoint]") {
+  TempDir a;
+  auto run = Simulation::create(busy_scene(a.path.string()));
+  CheckpointPolicy p = every_step();
+  p.keep = 2;
+  p.user_state = [&] { return std::string("deck\0state", 10); };
+  run->set_checkpoints(p);
+  run->advance(5);
+  CHECK(fs::exists(ckpt(a.path, 4)));
+  CHECK(fs::exists(ckpt(a.path, 5)));
+  CHECK(!fs::exists(ckpt(a.path, 3)));
+  CHECK(run->last_checkpoint() == ckpt(a.path, 5).string());
+  auto again = Simulation::create(busy_scene(a.path.string()));
+  CHECK(again->restore(ckpt(a.path, 5).string(), p.id) == std::string("deck\0state", 10));
+}
+
+TEST_CASE("checkpoint: another deck, other parameters, another scene or a damaged file are refused", "[checkpoint]") {
+  TempDir a;
+  {
+    auto run = Simulation::create(busy_scene(a.path.string()));
+    run->set_checkpoints(every_step());
+    run->advance(3);
+  }
+  const std::string file = ckpt(a.path, 3).string();
+  auto refused = [&](const CheckpointIdentity& id, SceneSpec scene, CheckpointError::Kind kind, const char* words) {
+    auto sim = Simulation::create(std::move(scene));
+    try {
+      sim->restore(file, id);
+      FAIL("restore accepted a checkpoint it must refuse");
+    } catch (const CheckpointError& e) {
+      CHECK(e.kind == kind);
+      CHECK_THAT(e.what(), Catch::Contains(words));
+    }
+  };
+  using K = CheckpointError::Kind;
+  const SceneSpec same = busy_scene(a.path.string());
+  refused({"otherdeck", "v0=300\n"}, same, K::Mismatch, "another deck");
+  refused({"deckhash", "v0=200\n"}, same, K::Mismatch, "v0 = 300 (here 200)");
+  SceneSpec smaller = same;
+  smaller.bodies[1].x.resize(10);
+  smaller.bodies[1].v.resize(10);
+  refused({"deckhash", "v0=300\n"}, smaller, K::Mismatch, "particles");
+
+  const std::string good = slurp(file);
+  auto damaged = [&](const std::string& bytes, const char* words) {
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+    refused({"deckhash", "v0=300\n"}, same, K::Corrupt, words);
+  };
+  damaged(good.substr(0, good.size() / 2), "truncated");
+  std::string flipped = good;
+  flipped[flipped.size() / 2] ^= 0x10;
+  damaged(flipped, "checksum");
+  damaged("", "not a sphlua checkpoint");
+  damaged("#!/bin/sh\necho not a checkpoint\n", "not a sphlua checkpoint");
+}
