@@ -108,6 +108,25 @@ void read_output(OptionReader& opt, OutputSpec& out) {
   t.finish();
 }
 
+// domain = { min = {..}, max = {..} }, max_speed = v: stability guards.
+void read_guards(OptionReader& opt, SceneSpec& sc) {
+  if (opt.has("domain")) {
+    OptionReader t = opt.table("domain");
+    const auto lo = t.vector("min", sc.dim), hi = t.vector("max", sc.dim);
+    if (!lo || !hi) throw OptionError("option 'domain' needs both 'min' and 'max' corners, e.g. domain = { min = {-1, -1}, max = {1, 1} }");
+    t.finish();
+    for (int d = 0; d < sc.dim; ++d)
+      if (!((*lo)[d] < (*hi)[d]))
+        opt.fail("domain", "needs min < max in every component (component " + std::to_string(d + 1) + ": " +
+                               number_text((*lo)[d]) + " >= " + number_text((*hi)[d]) + ")");
+    sc.guards.domain_given = true;
+    sc.guards.domain_min = *lo;
+    sc.guards.domain_max = *hi;
+  }
+  sc.guards.max_speed = opt.number("max_speed", 0.0, Range::positive());
+  sc.guards.dt_collapse = opt.number("dt_collapse", sc.guards.dt_collapse, Range{0.0, 1.0, true, true});
+}
+
 int simulation(lua_State* L) {
   DeckContext& ctx = DeckContext::get(L);
   if (lua_gettop(L) != 1) throw OptionError("expects one table of options: sph.simulation{ dim = ..., ... }");
@@ -143,6 +162,7 @@ int simulation(lua_State* L) {
   // The volume form suits neighbours of very different masses (formulation.md 3).
   sc.volume_continuity = opt.choice<bool>("continuity", {{"mass", false}, {"volume", true}}).value_or(false);
   read_output(opt, sc.output);
+  read_guards(opt, sc);
   opt.finish();
 
   sim->id = static_cast<int>(ctx.sims.size());

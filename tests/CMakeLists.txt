@@ -19,3 +19,6 @@ endif()
 
 # Deck-level regression tests (run the executable on decks).
 include(${CMAKE_CURRENT_SOURCE_DIR}/regression/decks.cmake OPTIONAL)
+
+# Faults: guards, checkpoint/restart, output faults (tests/faults/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/faults/faults.cmake)

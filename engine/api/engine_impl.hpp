@@ -324,14 +324,19 @@ void Engine<D>::check_state() const {
     o << ")";
     throw RunError(o.str());
   };
+  // rho <= 0 first: it is the cause, a NaN sound speed from it the symptom.
+  for (std::size_t i = 0; i < P_.owned; ++i)
+    if (!(P_.rho[i] > 0)) {
+      std::ostringstream o;
+      o << "field 'rho' is not positive (rho = " << P_.rho[i] << ")";
+      fail(i, o.str());
+    }
   // Every field, so that a NaN born in a rate or the stress (a, S, L, ...) is
   // caught the step it appears, naming the field, not steps later in x.
   visit_fields(P_, [&](const char* name, const auto& f) {
     for (std::size_t i = 0; i < P_.owned; ++i)
       if (!detail::finite_value(f[i])) fail(i, std::string("field '") + name + "' is not finite (NaN or Inf)");
   });
-  for (std::size_t i = 0; i < P_.owned; ++i)
-    if (!(P_.rho[i] > 0)) fail(i, "field 'rho' is not positive (rho = " + std::to_string(P_.rho[i]) + ")");
   for (std::size_t i = 0; i < P_.owned; ++i) {
     bool inside = true;
     for (int d = 0; d < D; ++d) inside = inside && P_.x[i][d] >= domain_lo_[d] && P_.x[i][d] <= domain_hi_[d];
@@ -351,10 +356,27 @@ void Engine<D>::check_state() const {
       fail(i, o.str());
     }
   }
-  if (!(dt_ > 0) || !std::isfinite(dt_) || (dt_first_ > 0 && dt_ < 1e-6 * dt_first_)) {
+  if (!(dt_ > 0) || !std::isfinite(dt_)) {
     std::ostringstream o;
-    o << "time step collapsed at step " << step_ << ", t = " << t_ << ": dt = " << dt_ << " (first dt " << dt_first_
-      << ", the limit is 1e-6 of it)";
+    o << "numerical failure at step " << step_ << ", t = " << t_ << ": the time step is not a positive number (dt = "
+      << dt_ << "): no sound speed, velocity or acceleration limits it";
+    throw RunError(o.str());
+  }
+  if (dt_first_ > 0 && dt_ < scene_.guards.dt_collapse * dt_first_) {
+    // Name the particle that sets the step: where the run is failing.
+    std::size_t worst = 0;
+    Real fastest = -1;
+    for (std::size_t i = 0; i < P_.owned; ++i) {
+      const Real s = (P_.c[i] + P_.v[i].norm()) / P_.h[i];
+      if (s > fastest) { fastest = s; worst = i; }
+    }
+    const std::size_t b = static_cast<std::size_t>(P_.body[worst]);
+    std::ostringstream o;
+    o << "time step collapsed at step " << step_ << ", t = " << t_ << ": dt = " << dt_ << " < " << scene_.guards.dt_collapse
+      << " x the first dt " << dt_first_ << "; the fastest signal is at particle " << (worst - body_begin_[b])
+      << " of body '" << scene_.bodies[b].name << "' (c = " << P_.c[worst] << ", |v| = " << P_.v[worst].norm() << "), x = (";
+    for (int d = 0; d < D; ++d) o << (d ? ", " : "") << P_.x[worst][d];
+    o << ")";
     throw RunError(o.str());
   }
 }

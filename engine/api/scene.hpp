@@ -140,6 +140,7 @@ struct GuardSpec {
                               // sizes plus twice the distance the fastest initial particle covers by t_end
   Vec3 domain_min{0, 0, 0}, domain_max{0, 0, 0};
   double max_speed = 0.0;     // 0: 100 x max(largest initial speed, largest initial sound speed)
+  double dt_collapse = 1e-6;  // the run stops when dt < dt_collapse x the first dt
 };
 
 struct SceneSpec {

@@ -84,7 +84,15 @@ void validate(const SceneSpec& s) {
     require(std::isfinite(b.dx) && b.dx > 0, "dx", who + "dx must be > 0");
     require(!b.x.empty(), "shape", who + "the shape holds no particle at this dx");
     require(b.v.size() == b.x.size(), "velocity", who + "one velocity per particle");
+    if (s.guards.domain_given)
+      for (std::size_t i = 0; i < b.x.size(); ++i)
+        for (int d = 0; d < s.dim; ++d)
+          require(b.x[i][d] >= s.guards.domain_min[d] && b.x[i][d] <= s.guards.domain_max[d], "domain",
+                  who + "particle " + std::to_string(i) + " starts outside the domain (component " + std::to_string(d + 1) +
+                      " = " + std::to_string(b.x[i][d]) + ")");
   }
+  require(std::isfinite(s.guards.max_speed) && s.guards.max_speed >= 0, "max_speed", "max_speed must be > 0");
+  require(s.guards.dt_collapse > 0 && s.guards.dt_collapse < 1, "dt_collapse", "dt_collapse must be in (0, 1)");
 }
 
 }  // namespace

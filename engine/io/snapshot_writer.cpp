@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 
 #ifndef SPHLUA_VERSION
 #define SPHLUA_VERSION "unknown"
@@ -109,51 +110,29 @@ class H5Ops {
 bool valid_link_name(const std::string& s) { return !s.empty() && s != "." && s.find('/') == std::string::npos; }
 
 
-// errno after a failed HDF5 call still tells a full disk from a permission
-// problem (the sec2 driver leaves it set); HDF5's own stack says neither.
-std::string os_reason() {
-  const int err = errno;
-  if (err == 0) return {};
-  return std::string(" (") + std::strerror(err) + ")";
-}
-
-void fsync_path(const std::string& path, bool directory) {
-  const int fd = ::open(path.c_str(), (directory ? O_RDONLY | O_DIRECTORY : O_RDWR) | O_CLOEXEC);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
-}
-
-// Builds an HDF5 file under a temporary name, closes it, syncs it and renames
-// it over `path`: a reader, a kill or a full disk sees the old file or the
-// new one, never a torn one. `fill(file, h5)` writes the content.
+// Builds an HDF5 file in memory (the core driver, no backing store), takes
+// its image and writes that with write_file_durable: under a temporary name,
+// synced, renamed over `path`. A reader, a kill or a full disk sees the old
+// file or the new one, never a torn one, and HDF5 itself never meets an I/O
+// error (HDF5 1.10 crashes at exit on a file whose close failed on a full
+// disk). `fill(file, h5)` writes the content.
 template <class Fill>
 void write_h5_atomic(const std::string& path, Fill fill) {
   const H5Ops h5(path);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  errno = 0;
-  const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f < 0) h5.fail("cannot create " + tmp + os_reason() + " (permissions? disk full?)");
-  try {
-    fill(f, h5);
-  } catch (const std::exception& e) {
-    const std::string why = os_reason();
-    H5Fclose(f);
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(e.what() + why);
+  H5Handle fapl(h5.check_id(H5Pcreate(H5P_FILE_ACCESS), "cannot create file access properties"), H5Pclose);
+  h5.check(H5Pset_fapl_core(fapl.get(), 1 << 20, 0), "cannot select the in-memory driver");
+  std::string image;
+  {
+    H5Handle f(h5.check_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), "cannot create the file in memory"),
+               H5Fclose);
+    fill(f.get(), h5);
+    h5.check(H5Fflush(f.get(), H5F_SCOPE_GLOBAL), "cannot flush the file in memory");
+    const ssize_t size = H5Fget_file_image(f.get(), nullptr, 0);
+    if (size <= 0) h5.fail("cannot take the file image");
+    image.resize(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(f.get(), image.data(), image.size()) != size) h5.fail("cannot take the file image");
   }
-  errno = 0;
-  if (H5Fclose(f) < 0) {
-    const std::string why = os_reason();
-    ::unlink(tmp.c_str());
-    h5.fail("cannot write " + tmp + why + " (disk full?)");
-  }
-  fsync_path(tmp, false);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = os_reason();
-    ::unlink(tmp.c_str());
-    h5.fail("cannot rename " + tmp + " to the file" + why);
-  }
+  write_file_durable(path, image);
 }
 
 bool snapshot_file_name(const std::string& name, long& seq) {
@@ -307,7 +286,6 @@ void SnapshotWriter::write_master() {
     }
   });
   write_xdmf();
-  fsync_path(dir_, true);
 }
 
 SnapshotIndex SnapshotWriter::index() const { return {next_seq_, index_, series_}; }

@@ -1,0 +1,24 @@
+# Faults and bad runs (README "When things go wrong"): stability guards,
+# checkpoint/restart after SIGKILL, output faults. The checks read HDF5 with
+# h5py, which Debian's /usr/bin/python3 has (python3-h5py).
+set(SPHLUA_H5PY_PYTHON /usr/bin/python3)
+set(FAULTS ${CMAKE_CURRENT_LIST_DIR})
+set(FOUT ${CMAKE_BINARY_DIR}/test-out/faults)
+
+# Each guard provoked by one case of tests/faults/rod.lua (guards.py lists
+# the cases and the diagnosis each must print).
+add_test(NAME "faults: each stability guard stops the run with exit 3, a diagnosis and a final snapshot"
+  COMMAND ${SPHLUA_H5PY_PYTHON} ${FAULTS}/guards.py $<TARGET_FILE:sphlua> ${FOUT}/guards)
+
+add_test(NAME "faults: SIGKILL mid-run, --restart continues bitwise; other deck, parameters, damaged files refused"
+  COMMAND ${SPHLUA_H5PY_PYTHON} ${FAULTS}/kill_restart.py $<TARGET_FILE:sphlua> ${FOUT}/restart)
+add_test(NAME "faults: disk full during snapshots and checkpoints (ulimit -f), earlier output readable"
+  COMMAND ${SPHLUA_H5PY_PYTHON} ${FAULTS}/disk_full.py $<TARGET_FILE:sphlua> ${FOUT}/disk_full)
+add_test(NAME "faults: runs killed while writing output leave readable snapshots"
+  COMMAND ${SPHLUA_H5PY_PYTHON} ${FAULTS}/kill_output.py $<TARGET_FILE:sphlua> ${FOUT}/kill_output)
+add_test(NAME "faults: unwritable output directory is refused before the run"
+  COMMAND ${SPHLUA_H5PY_PYTHON} ${FAULTS}/unwritable.py $<TARGET_FILE:sphlua> ${FOUT}/unwritable)
+set_tests_properties(
+  "faults: SIGKILL mid-run, --restart continues bitwise; other deck, parameters, damaged files refused"
+  "faults: runs killed while writing output leave readable snapshots"
+  PROPERTIES RUN_SERIAL TRUE)  # they time kills; a parallel heavy test would only slow them
