@@ -92,15 +92,15 @@ int sim_checkpoint(lua_State* L) {
   CheckpointEntry c;
   c.every = opt.number("every", 0.0, Range::positive());
   c.every_wall = opt.number("every_wall", 0.0, Range::positive());
-  if (c.every == 0 && c.every_wall == 0)
-    throw OptionError("needs 'every' (simulated time between checkpoints) or 'every_wall' (seconds of wall time)");
   c.keep = static_cast<int>(opt.integer("keep", Range{1, 1e6}).value_or(c.keep));
   c.save_ref = function_ref(L, opt, "save");
   c.restore_ref = function_ref(L, opt, "restore");
+  opt.finish();  // a misspelt key first: it explains a "missing" option
+  if (c.every == 0 && c.every_wall == 0)
+    throw OptionError("needs 'every' (simulated time between checkpoints) or 'every_wall' (seconds of wall time)");
   if ((c.save_ref == LUA_NOREF) != (c.restore_ref == LUA_NOREF))
     throw OptionError(c.save_ref == LUA_NOREF ? "option 'restore' needs 'save' (the function whose result it gets back)"
                                               : "option 'save' needs 'restore' (the function that gets its result back on --restart)");
-  opt.finish();
   c.enabled = true;
   c.site = where(L);
   sim.checkpoint = c;

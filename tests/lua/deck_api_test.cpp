@@ -1,6 +1,9 @@
 // The deck API in process (DeckRunner): parameters, shapes, bodies, callbacks,
 // results after the run, and the errors of each.
 #include <catch2/catch.hpp>
+#include <unistd.h>
+
+#include <filesystem>
 
 #include "support.hpp"
 
@@ -424,4 +427,36 @@ sim:run()
 )");
   INFO(ok.message);
   CHECK(ok.ok);
+}
+
+TEST_CASE("checkpoint and guard options are checked", "[options][checkpoint]") {
+  const auto ck = [](const std::string& options) {
+    return failure(run_text("ck.lua", std::string(bar_1d) + "sim:checkpoint{ " + options + " }\n"));
+  };
+  CHECK_THAT(ck("evry = 1e-6"), Contains("ck.lua:5: sim:checkpoint: unknown option 'evry' (did you mean 'every'?"));
+  CHECK_THAT(ck("keep = 2"), Contains("needs 'every' (simulated time between checkpoints) or 'every_wall'"));
+  CHECK_THAT(ck("every = -1"), Contains("option 'every' must be > 0"));
+  CHECK_THAT(ck("every = 1, keep = 0"), Contains("option 'keep' must be in [1, 1000000], got 0"));
+  CHECK_THAT(ck("every = 1, save = 3"), Contains("option 'save' must be a function, got number"));
+  CHECK_THAT(ck("every = 1, save = function() end"), Contains("option 'save' needs 'restore'"));
+  CHECK_THAT(ck("every = 1, restore = function() end"), Contains("option 'restore' needs 'save'"));
+  CHECK_THAT(failure(run_text("ck2.lua", std::string(bar_1d) + "sim:checkpoint{ every = 1 }\nsim:checkpoint{ every = 2 }\n")),
+             Contains("ck2.lua:6: sim:checkpoint: was already called for this simulation (at ") && Contains("ck2.lua:5)"));
+  // save() must return plain values
+  test::DeckOptions out;
+  out.out_dir = (std::filesystem::temp_directory_path() / ("sphlua_ck3_" + std::to_string(::getpid()))).string();
+  CHECK_THAT(failure(run_text("ck3.lua", std::string(bar_1d) +
+                                         "sim:checkpoint{ every = 1e-9, save = function() return { f = print } end, restore = function() end }\nsim:run()\n", out),
+                     ErrorKind::Script),
+             Contains("save().f is a function: only nil, booleans, numbers, strings and tables of them can be checkpointed"));
+
+  const auto sim = [](const std::string& options) {
+    return failure(run_text("g.lua", "\nsph.simulation{ dim = 2, t_end = 1, " + options + " }\n"));
+  };
+  CHECK_THAT(sim("domain = { min = { 0, 0 } }"), Contains("option 'domain' needs both 'min' and 'max'"));
+  CHECK_THAT(sim("domain = { min = { 0, 0 }, max = { 1, 0 } }"), Contains("option 'domain' needs min < max in every component (component 2"));
+  CHECK_THAT(sim("domain = { min = { 0, 0 }, max = { 1, 1 }, mx = 1 }"), Contains("unknown option 'mx' in 'domain'"));
+  CHECK_THAT(sim("max_speed = 0"), Contains("option 'max_speed' must be > 0, got 0"));
+  CHECK_THAT(sim("dt_collapse = 1"), Contains("option 'dt_collapse' must be in (0, 1), got 1"));
+  std::filesystem::remove_all(out.out_dir);
 }
