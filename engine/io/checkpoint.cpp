@@ -120,7 +120,7 @@ std::string read_checkpoint_file(const std::string& path) {
   return s.str();
 }
 
-void write_file_durable(const std::string& path, const std::string& data) {
+void write_file_durable(const std::string& path, const std::string& data, bool sync) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   auto fail = [&](const std::string& what, int err) {
     ::unlink(tmp.c_str());
@@ -139,13 +139,14 @@ void write_file_durable(const std::string& path, const std::string& data) {
     }
     done += static_cast<std::size_t>(w);
   }
-  if (::fsync(fd) != 0) {
+  if (sync && ::fsync(fd) != 0) {
     const int err = errno;
     ::close(fd);
     fail("fsync of " + tmp + " failed", err);
   }
   if (::close(fd) != 0) fail("closing " + tmp + " failed", errno);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("renaming " + tmp + " failed", errno);
+  if (!sync) return;
   // The rename itself is durable only once the directory is synced.
   const std::string dir = std::filesystem::path(path).parent_path().string();
   const int dfd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);

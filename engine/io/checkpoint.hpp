@@ -98,10 +98,11 @@ class CheckpointReader {
 // Reads a whole file; CheckpointError(Corrupt) if it cannot be read.
 std::string read_checkpoint_file(const std::string& path);
 
-// Writes `data` to a temporary name in the same directory, fsyncs it,
-// renames it over `path` and fsyncs the directory: after a crash the path
-// holds the old file or the new one, never a torn one. Throws
-// std::runtime_error naming the path (disk full, permissions).
-void write_file_durable(const std::string& path, const std::string& data);
+// Writes `data` to a temporary name in the same directory and renames it
+// over `path`: after a kill the path holds the old file or the new one, never
+// a torn one. With `sync`, the file is fsync'ed before the rename and the
+// directory after it, so that this holds after a power loss too. Throws
+// std::runtime_error naming the path and errno's reason (disk full, permissions).
+void write_file_durable(const std::string& path, const std::string& data, bool sync = true);
 
 }  // namespace sphlua

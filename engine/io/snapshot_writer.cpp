@@ -112,7 +112,7 @@ bool valid_link_name(const std::string& s) { return !s.empty() && s != "." && s.
 
 // Builds an HDF5 file in memory (the core driver, no backing store), takes
 // its image and writes that with write_file_durable: under a temporary name,
-// synced, renamed over `path`. A reader, a kill or a full disk sees the old
+// renamed over `path`. A reader, a kill or a full disk sees the old
 // file or the new one, never a torn one, and HDF5 itself never meets an I/O
 // error (HDF5 1.10 crashes at exit on a file whose close failed on a full
 // disk). `fill(file, h5)` writes the content.
@@ -132,7 +132,9 @@ void write_h5_atomic(const std::string& path, Fill fill) {
     image.resize(static_cast<std::size_t>(size));
     if (H5Fget_file_image(f.get(), image.data(), image.size()) != size) h5.fail("cannot take the file image");
   }
-  write_file_durable(path, image);
+  // Not fsync'ed: a kill cannot tear a renamed file, and a sync per snapshot
+  // would cost more than the snapshot (checkpoints are synced).
+  write_file_durable(path, image, false);
 }
 
 bool snapshot_file_name(const std::string& name, long& seq) {

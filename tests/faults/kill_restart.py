@@ -154,6 +154,13 @@ def main(exe, work):
     with open(damaged, "wb") as f:
         f.write(b"")
     refused("an empty file", "not a sphlua checkpoint", ckpt=damaged)
+
+    # Checkpoints by wall time.
+    wall = os.path.join(work, "wall")
+    r = run(exe, wall, "t_end=10e-6", "every=0", "every_wall=0.05", "keep=100")
+    if r.returncode != 0 or not checkpoints(wall):
+        fail(f"every_wall: exit {r.returncode}, checkpoints {checkpoints(wall)}")
+    print(f"every_wall = 0.05 s: {len(checkpoints(wall))} checkpoints")
     print("PASS")
 
 
