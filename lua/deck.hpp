@@ -29,6 +29,7 @@ struct DeckConfig {
   long steps = 0;                                           // > 0: --steps, overrides t_end and max_steps
   SandboxConfig sandbox;
   std::string source;  // the deck's text if given here (fuzzer); else read from `path`
+  std::string restart;                                      // checkpoint to continue the deck's first run from
 };
 
 // A parameter's value keeps the type of its default (integers stay integers).

@@ -14,6 +14,7 @@ enum class ErrorKind {
   Script,  // a runtime error in the deck's own Lua code (including callbacks)
   Run,     // the engine failed numerically (sphlua::RunError)
   Sandbox, // the sandbox refused a call or a bound was exceeded (sandbox.hpp)
+  Output,  // the run's output could not be written (sphlua::OutputError)
 };
 
 // Exit codes of the sphlua executable, one per kind (documented in main.cpp).

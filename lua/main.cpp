@@ -1,9 +1,17 @@
 // sphlua DECK.lua [name=value ...] [--out DIR] [--dry-run] [--progress] [--steps N] [--threads N]
+//        [--sandbox ...] [--restart FILE]
 //
 // Exit codes: 0 success; 1 a runtime error in the deck's Lua code (callbacks
-// included) or an internal error; 2 a usage, syntax or option error (nothing
-// ran); 3 a numerical failure of the run (sphlua::RunError); 4 the sandbox
-// stopped the deck (a refused call or an exceeded bound).
+// included) or an internal error; 2 a usage, syntax or option error, or a
+// refused --restart checkpoint (nothing ran); 3 a numerical failure of the
+// run (sphlua::RunError); 4 the sandbox stopped the deck (a refused call or
+// an exceeded bound); 5 the output could not be written (unwritable
+// directory, disk full; earlier output stays readable).
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -32,7 +40,19 @@ struct Arguments {
   long steps = 0;    // > 0: stop after this many steps (benchmarks)
   int threads = 0;   // > 0: engine threads; 0: OMP_NUM_THREADS or all cores
   sphlua::lua::SandboxConfig sandbox;
+  std::string restart;
 };
+
+// An output directory we cannot write to is found before the deck runs, so
+// a long run does not fail at its first snapshot.
+std::string unwritable(const fs::path& dir) {
+  const fs::path probe = dir / (".sphlua_probe." + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) return std::strerror(errno);
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return {};
+}
 
 // "v0=20" -> {"v0", "20"}; anything else is a usage error.
 bool split_assignments(const std::vector<std::string>& in, DeckConfig& cfg) {
@@ -55,6 +75,7 @@ int run(const Arguments& args) {
   cfg.steps = args.steps;
   if (args.threads > 0) sphlua::set_threads(args.threads);
   cfg.sandbox = args.sandbox;
+  cfg.restart = args.restart;
   if (!split_assignments(args.assignments, cfg)) return 2;
   const fs::path out_dir = args.out.empty() ? fs::path("out") / fs::path(args.deck).stem() : fs::path(args.out);
   cfg.out_dir = out_dir.string();
@@ -68,8 +89,16 @@ int run(const Arguments& args) {
     fs::create_directories(out_dir, ec);
     if (ec) {
       std::cerr << "sphlua: cannot create output directory '" << out_dir.string() << "': " << ec.message() << '\n';
-      return 2;
+      return 5;
     }
+    if (const std::string why = unwritable(out_dir); !why.empty()) {
+      std::cerr << "sphlua: output directory '" << out_dir.string() << "' is not writable: " << why << '\n';
+      return 5;
+    }
+  }
+  if (!args.restart.empty() && !fs::is_regular_file(args.restart)) {
+    std::cerr << "sphlua: --restart: '" << args.restart << "' is not a checkpoint file\n";
+    return 2;
   }
 
   sphlua::lua::DeckRunner runner(cfg, std::cout);
@@ -112,6 +141,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", args.threads, "threads of the engine (default: OMP_NUM_THREADS, else all cores)")
       ->check(CLI::PositiveNumber);
   sphlua::lua::add_sandbox_options(app, args.sandbox);
+  app.add_option("--restart", args.restart, "continue from a checkpoint written by sim:checkpoint (same deck and parameters)");
   app.set_version_flag("--version", std::string("sphlua ") + sphlua::version());
   try {
     app.parse(argc, argv);

@@ -108,6 +108,25 @@ void read_output(OptionReader& opt, OutputSpec& out) {
   t.finish();
 }
 
+// domain = { min = {..}, max = {..} }, max_speed = v: stability guards.
+void read_guards(OptionReader& opt, SceneSpec& sc) {
+  if (opt.has("domain")) {
+    OptionReader t = opt.table("domain");
+    const auto lo = t.vector("min", sc.dim), hi = t.vector("max", sc.dim);
+    if (!lo || !hi) throw OptionError("option 'domain' needs both 'min' and 'max' corners, e.g. domain = { min = {-1, -1}, max = {1, 1} }");
+    t.finish();
+    for (int d = 0; d < sc.dim; ++d)
+      if (!((*lo)[d] < (*hi)[d]))
+        opt.fail("domain", "needs min < max in every component (component " + std::to_string(d + 1) + ": " +
+                               number_text((*lo)[d]) + " >= " + number_text((*hi)[d]) + ")");
+    sc.guards.domain_given = true;
+    sc.guards.domain_min = *lo;
+    sc.guards.domain_max = *hi;
+  }
+  sc.guards.max_speed = opt.number("max_speed", 0.0, Range::positive());
+  sc.guards.dt_collapse = opt.number("dt_collapse", sc.guards.dt_collapse, Range{0.0, 1.0, true, true});
+}
+
 int simulation(lua_State* L) {
   DeckContext& ctx = DeckContext::get(L);
   if (lua_gettop(L) != 1) throw OptionError("expects one table of options: sph.simulation{ dim = ..., ... }");
@@ -146,6 +165,7 @@ int simulation(lua_State* L) {
   // The volume form suits neighbours of very different masses (formulation.md 3).
   sc.volume_continuity = opt.choice<bool>("continuity", {{"mass", false}, {"volume", true}}).value_or(false);
   read_output(opt, sc.output);
+  read_guards(opt, sc);
   opt.finish();
 
   sim->id = static_cast<int>(ctx.sims.size());
@@ -253,6 +273,7 @@ int sim_run(lua_State* L) {
   }
 
   install_hooks(ctx, sim);
+  setup_checkpoints(ctx, sim, L);
   ctx.record.run_attempted = true;
   ctx.record.stats.reset();
   ctx.record.run_error.clear();
@@ -268,6 +289,7 @@ int sim_run(lua_State* L) {
     }
     ctx.record.run_error = e.what();
     if (dynamic_cast<const RunError*>(&e)) throw DeckError(ErrorKind::Run, where(L) + "sim:run: " + e.what());
+    if (dynamic_cast<const OutputError*>(&e)) throw DeckError(ErrorKind::Output, where(L) + "sim:run: output failed: " + e.what());
     throw;
   }
   ctx.record.stats = stats;
@@ -368,6 +390,7 @@ void register_simulation(lua_State* L, int sph) {
       {"body", guarded<"sim:body", sim_body>},
       {"plane", guarded<"sim:plane", sim_plane>},
       {"on_step", guarded<"sim:on_step", sim_on_step>},
+      {"checkpoint", guarded<"sim:checkpoint", sim_checkpoint>},
       {"run", guarded<"sim:run", sim_run>},
       {"series", guarded<"sim:series", sim_series>},
       {"state", guarded<"sim:state", sim_state>},

@@ -30,3 +30,5 @@ get_property(SPHLUA_DIR_TESTS DIRECTORY PROPERTY TESTS)
 if(SPHLUA_DIR_TESTS)
   set_tests_properties(${SPHLUA_DIR_TESTS} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()
+# Faults: guards, checkpoint/restart, output faults (tests/faults/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/faults/faults.cmake)

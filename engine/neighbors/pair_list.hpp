@@ -54,6 +54,11 @@ class PairList {
   // Candidate reach beyond the support, as a fraction of it; 0: the list is
   // rebuilt every step and holds exactly the pairs.
   Real skin = 0.0;
+  // Set: the next update rebuilds the candidates whatever the displacement.
+  // A checkpoint is written right after such a rebuild, so that a restarted
+  // run, which rebuilds from the same positions, has the same pairs in the
+  // same order (engine_checkpoint.hpp).
+  bool force_rebuild = false;
 
   std::size_t size() const { return total_; }
   std::size_t blocks() const { return nblocks_; }
@@ -120,7 +125,10 @@ class PairList {
   template <class Kernel>
   void update(const std::vector<Vec>& x, const std::vector<Real>& h, const std::vector<int>* body, std::size_t owned,
               bool force = false) {
-    if (force || rebuild_due(x, owned)) rebuild<Kernel>(x, h, body, owned);
+    if (force || force_rebuild || rebuild_due(x, owned)) {
+      rebuild<Kernel>(x, h, body, owned);
+      force_rebuild = false;
+    }
     emit<Kernel>(x, h, body, owned);
   }
 

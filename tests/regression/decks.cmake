@@ -95,7 +95,7 @@ foreach(v 3100 6000)
 endforeach()
 add_test(NAME "deck: hvi without AV stops with a diagnosis (exit 3)"
   COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/expect_exit.sh 3
-    "numerical failure at step [0-9]+.*field '[a-z]+' of particle [0-9]+ of body '(projectile|plate)'"
+    "numerical failure at step [0-9]+.*particle [0-9]+ of body '(projectile|plate)': field '[a-z_]+'"
     $<TARGET_FILE:sphlua> ${HVI} dx=0.0004 av=false snapshots=1 --out ${ROUT}/hvi_noav)
 
 # Conservative correction on the rings (two bodies, contact, artificial
