@@ -73,7 +73,6 @@ class MomentumPass final : public Pass<D> {
 
   void run(StepContext<D>& ctx) override {
     using Vec = typename Dim<D>::Vec;
-    using Mat = typename Dim<D>::Mat;
     auto& P = ctx.P;
     const std::size_t n = P.size();
     sr2_.resize(n);

@@ -71,7 +71,7 @@ set_tests_properties("deck: rings stay whole only with artificial stress" PROPER
 
 # P5, coarse (dx = 0.8 mm, 2,080 particles, ~3,000 steps): the copper bar
 # comes to rest with a final length within 5 % of the literature's 21.4 mm
-# (measured 20.99 mm here; 20.87 mm at dx = 0.4 mm, see the README).
+# (measured 20.99 mm here; 21.03 mm at dx = 0.4 mm, see the README).
 set(TAYLOR3D ${PROJECT_SOURCE_DIR}/decks/taylor3d.lua)
 add_test(NAME "deck: taylor3d (coarse) runs to rest" COMMAND sphlua ${TAYLOR3D} dx=0.0008 snapshots=1 --out ${ROUT}/taylor3d)
 set_tests_properties("deck: taylor3d (coarse) runs to rest" PROPERTIES FIXTURES_SETUP taylor3d)
