@@ -160,7 +160,7 @@ PROBLEMS = [
     ),
     Problem(
         key="P5", deck="taylor3d.lua", title="P5 Taylor bar, 3-D copper",
-        res_param="dx", full=[0.0008, 0.0004], quick=[0.0008],
+        res_param="dx", full=[0.0016, 0.0008], quick=[0.0016],  # 0.4 mm: 6.5 CPU min a run (README)
         dx=lambda v, p: float(v),
         quantity="final_length_mm", reference=21.4,
         reference_text="literature band: final length 21.4 to 21.5 mm (21.4 used)",
@@ -170,7 +170,7 @@ PROBLEMS = [
     ),
     Problem(
         key="P6", deck="parkes.lua", title="P6 Parkes cantilever (2-D)",
-        res_param="dx", full=[0.002, 0.001], quick=[0.002],
+        res_param="dx", full=[0.002], quick=[0.002],  # 1 mm: about 40 CPU min a run
         dx=lambda v, p: float(v),
         quantity="tip_deflection_mm", reference=16.6,
         reference_text="rigid-perfectly-plastic theory: 16.6 mm (an upper bound; agreement within 30 % expected)",
@@ -180,7 +180,7 @@ PROBLEMS = [
     ),
     Problem(
         key="P7", deck="hvi.lua", title="P7 high-velocity impact (2-D)",
-        res_param="dx", full=[0.0004, 0.0002], quick=[0.0004],
+        res_param="dx", full=[0.0008, 0.0004], quick=[0.0004],
         dx=lambda v, p: float(v),
         quantity="energy_drift_max", reference=0.0, error_kind="abs",
         reference_text="total energy is conserved: error = |energy drift|",
