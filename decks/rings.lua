@@ -81,7 +81,10 @@ sim:on_step{ every = 10, function(s)
   worst_detached = math.max(worst_detached, d)
   local closing = s:mean("vx", left) - s:mean("vx", right)
   s:record("closing_speed", closing)
-  if touched and not separated_at and f == 0 and closing < 0 then separated_at = s.time end
+  -- apart: the gap between the rings wider than the kernel support (no pair
+  -- left between them), and moving apart
+  local gap = s:min("x", right) - s:max("x", left)
+  if touched and not separated_at and gap > 2 * p.hdx * p.dx and closing < 0 then separated_at = s.time end
 end }
 
 sim:run()
