@@ -265,8 +265,8 @@ def write_table(path, problem, rows, conv, peers, matched, cmp, quick):
     if problem.note:
         L += ["", problem.note]
     L += ["", "CPU time is the run's own (user + system, measured by the study): the machine is shared, so wall "
-          "time (also given) is inflated by the load; sphlua is single-threaded, so CPU time is the wall time "
-          "on an idle core. p-steps/s = particles x steps / CPU time. corr. = the correction pass's share of "
+          "time (also given) is inflated by the load; each run uses one engine thread (OMP_NUM_THREADS=1 unless set), so CPU "
+          "time is the wall time on an idle core. p-steps/s = particles x steps / CPU time. corr. = the correction pass's share of "
           "the wall time.", ""]
     cols = problem.columns + sorted(problem.derived)
     head = ["option", "variant", "resolution", "particles", "steps"] + cols + ["error", "CPU [s]", "wall [s]",

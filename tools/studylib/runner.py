@@ -148,7 +148,13 @@ def execute(exe, deck_path, run, log):
     cmd = command(exe, deck_path, run)
     t0 = time.time()
     with open(os.path.join(run.dir, "stdout.txt"), "w") as so:
-        proc = subprocess.Popen(cmd, stdout=so, stderr=subprocess.STDOUT)
+        # one engine thread per run (unless the caller sets OMP_NUM_THREADS):
+        # the study's cost figure is CPU time, which threads spinning at their
+        # barriers inflate (measured 4x with --jobs 2 on two cores)
+        env = dict(os.environ)
+        env.setdefault("OMP_NUM_THREADS", "1")
+        env.setdefault("OMP_WAIT_POLICY", "passive")
+        proc = subprocess.Popen(cmd, stdout=so, stderr=subprocess.STDOUT, env=env)
         # wait4 gives this child's own CPU time: wall times on a shared machine
         # are inflated by the load, CPU time much less so
         _, status, ru = os.wait4(proc.pid, 0)
