@@ -70,6 +70,7 @@ class Problem:
     axes: list = field(default_factory=list)
     quick_options: Optional[list] = None          # --quick: only these options
     option_res: dict = field(default_factory=dict)  # option -> full-grid resolutions it runs at (default all)
+    axis_res: dict = field(default_factory=dict)    # axis parameter -> resolutions it runs at (overrides the axis's)
     history: Optional[tuple] = None               # (series, y label, normalise by first value)
     history_res: object = None                    # resolution of the history plot (default finest)
     pick_res: object = None                       # "the resolution a user would pick"
@@ -111,6 +112,7 @@ PROBLEMS = [
         axes=[Axis("kernel", ["cubic-spline", "wendland-c2"], options=["av", "sr"], res=[0.004])],
         quick_options=["av", "sr"],
         option_res={k: [0.004, 0.002] for k in ("noav", "sr", "shepard", "cons")},  # 1 mm: ~10 CPU min a run
+        axis_res={"integrator": [0.004, 0.002]},
         history=("tip_y", "tip displacement [m]", False), history_res=0.002, pick_res=0.002,
         peers=[Peer("pysph_dx4mm", "plate", ["--dx", "0.004", "--dt", "2e-5"], 0.004),
                Peer("pysph_dx2mm", "plate", [], 0.002)],
@@ -150,6 +152,7 @@ PROBLEMS = [
         columns=["final_length", "final_length_mm", "face_width", "face_width_mm", "ke_fraction_final", "max_eps_p"],
         axes=[Axis("kernel", ["cubic-spline", "wendland-c2"], options=["av", "sr"], res=[0.000384848])],
         option_res={"shepard": [0.000769696, 0.000384848], "noav": [0.000769696, 0.000384848]},
+        axis_res={"integrator": [0.000769696, 0.000384848]},
         quick_options=["av", "sr"],
         pick_res=0.000384848,
         peers=[Peer("pysph_dx0.385mm", "taylor2d", ["--dt", "5e-9", "--tf", "1e-4"], 0.000384848)],

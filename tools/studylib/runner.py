@@ -91,7 +91,8 @@ def plan(problem, exe, deck_path, out, quick, log):
             for ax in axes:
                 if ax.options is not None and key not in ax.options:
                     continue
-                if ax.res is not None and res not in ax.res:
+                ax_res = problem.axis_res.get(ax.param, ax.res)
+                if ax_res is not None and res not in ax_res:
                     continue
                 variants += [{ax.param: fmt_value(v)} for v in ax.values[1:]]
             for var in variants:
