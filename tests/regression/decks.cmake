@@ -4,29 +4,34 @@ set(SPHLUA_CHECK ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/check_summary.p
 set(RODS ${PROJECT_SOURCE_DIR}/decks/rods.lua)
 set(ROUT ${CMAKE_BINARY_DIR}/test-out)
 
-# P1 at 200 particles per rod, AV alpha = beta = 1: the issue's thresholds.
-add_test(NAME "deck: rods with AV alone" COMMAND sphlua ${RODS} correction=off --out ${ROUT}/rods_av)
-add_test(NAME "deck: rods with the Shaw-Reid correction" COMMAND sphlua ${RODS} --out ${ROUT}/rods_sr)
-add_test(NAME "deck: rods without AV" COMMAND sphlua ${RODS} av=false --out ${ROUT}/rods_noav)
-set_tests_properties("deck: rods with AV alone" PROPERTIES FIXTURES_SETUP rods_av)
-set_tests_properties("deck: rods with the Shaw-Reid correction" PROPERTIES FIXTURES_SETUP rods_sr)
-set_tests_properties("deck: rods without AV" PROPERTIES FIXTURES_SETUP rods_noav)
+# A deck run whose summary later checks read (a fixture of the same name),
+# and a check of summaries with check_summary.py (needs those fixtures).
+function(sphlua_deck_run name fixture)
+  add_test(NAME "${name}" COMMAND sphlua ${ARGN} --out ${ROUT}/${fixture})
+  set_tests_properties("${name}" PROPERTIES FIXTURES_SETUP ${fixture})
+endfunction()
+function(sphlua_deck_check name fixtures)
+  add_test(NAME "${name}" COMMAND ${SPHLUA_CHECK} ${ARGN})
+  set_tests_properties("${name}" PROPERTIES FIXTURES_REQUIRED "${fixtures}")
+endfunction()
 
-add_test(NAME "deck: rods correction recovers the kinetic energy AV loses"
-  COMMAND ${SPHLUA_CHECK} AV=${ROUT}/rods_av/summary.json SR=${ROUT}/rods_sr/summary.json
+# P1 at 200 particles per rod, AV alpha = beta = 1: the issue's thresholds.
+sphlua_deck_run("deck: rods with AV alone" rods_av ${RODS} correction=off)
+sphlua_deck_run("deck: rods with the Shaw-Reid correction" rods_sr ${RODS})
+sphlua_deck_run("deck: rods without AV" rods_noav ${RODS} av=false)
+
+sphlua_deck_check("deck: rods correction recovers the kinetic energy AV loses" "rods_av;rods_sr"
+  AV=${ROUT}/rods_av/summary.json SR=${ROUT}/rods_sr/summary.json
     "SR.ke_recovery >= 0.95"
     "1 - SR.ke_recovery <= 0.5 * (1 - AV.ke_recovery)"
     "AV.ke_recovery < 0.97"
     "abs(SR.contact_time_err) < 0.03"
     "SR.rebound_velocity_err < 0.02"
     "SR.particles == 400")
-set_tests_properties("deck: rods correction recovers the kinetic energy AV loses"
-  PROPERTIES FIXTURES_REQUIRED "rods_av;rods_sr")
 
-add_test(NAME "deck: rods without AV conserve energy and rebound"
-  COMMAND ${SPHLUA_CHECK} N=${ROUT}/rods_noav/summary.json
+sphlua_deck_check("deck: rods without AV conserve energy and rebound" "rods_noav"
+  N=${ROUT}/rods_noav/summary.json
     "N.energy_drift_max < 2e-4" "N.ke_recovery > 0.97" "abs(N.contact_time_err) < 0.03")
-set_tests_properties("deck: rods without AV conserve energy and rebound" PROPERTIES FIXTURES_REQUIRED rods_noav)
 
 # --dry-run lists the pipeline; with AV off there is no AV term and no correction pass.
 add_test(NAME "deck: rods --dry-run lists AV and correction passes" COMMAND sphlua ${RODS} --dry-run --out ${ROUT}/dry)
@@ -48,50 +53,40 @@ set_tests_properties("deck: misspelt option names the option and the line" PROPE
 # (measured +12 % here, +8.7 % at dx = 2 mm; a plate whose tensile fibres fail
 # hinges at the root and never swings back, so no period is measured at all).
 set(PLATE ${PROJECT_SOURCE_DIR}/decks/plate.lua)
-add_test(NAME "deck: plate (coarse) swings with the thin-plate period"
-  COMMAND sphlua ${PLATE} dx=0.004 periods=1.2 snapshots=2 --out ${ROUT}/plate)
-set_tests_properties("deck: plate (coarse) swings with the thin-plate period" PROPERTIES FIXTURES_SETUP plate)
-add_test(NAME "deck: plate period and amplitude"
-  COMMAND ${SPHLUA_CHECK} P=${ROUT}/plate/summary.json
+sphlua_deck_run("deck: plate (coarse) swings with the thin-plate period" plate ${PLATE} dx=0.004 periods=1.2 snapshots=2)
+sphlua_deck_check("deck: plate period and amplitude" "plate"
+  P=${ROUT}/plate/summary.json
     "P.periods_measured >= 1" "abs(P.period_err) < 0.15" "abs(P.amplitude_first_m / 0.1154 - 1) < 0.05")
-set_tests_properties("deck: plate period and amplitude" PROPERTIES FIXTURES_REQUIRED plate)
 
 # P3, coarse (dx = 1 mm): with artificial stress the rings stay whole through
 # the impact and rebound; without it the same check must see them break up.
 set(RINGS ${PROJECT_SOURCE_DIR}/decks/rings.lua)
-add_test(NAME "deck: rings with artificial stress" COMMAND sphlua ${RINGS} dx=0.001 t_end=2.5e-4 snapshots=2 --out ${ROUT}/rings_as)
-add_test(NAME "deck: rings without artificial stress" COMMAND sphlua ${RINGS} dx=0.001 t_end=2.5e-4 snapshots=2 artificial_stress=0 --out ${ROUT}/rings_noas)
-set_tests_properties("deck: rings with artificial stress" PROPERTIES FIXTURES_SETUP rings_as)
-set_tests_properties("deck: rings without artificial stress" PROPERTIES FIXTURES_SETUP rings_noas)
-add_test(NAME "deck: rings stay whole only with artificial stress"
-  COMMAND ${SPHLUA_CHECK} AS=${ROUT}/rings_as/summary.json NO=${ROUT}/rings_noas/summary.json
+sphlua_deck_run("deck: rings with artificial stress" rings_as ${RINGS} dx=0.001 t_end=2.5e-4 snapshots=2)
+sphlua_deck_run("deck: rings without artificial stress" rings_noas ${RINGS} dx=0.001 t_end=2.5e-4 snapshots=2 artificial_stress=0)
+sphlua_deck_check("deck: rings stay whole only with artificial stress" "rings_as;rings_noas"
+  AS=${ROUT}/rings_as/summary.json NO=${ROUT}/rings_noas/summary.json
     "AS.stable == 1" "AS.max_detached_particles == 0" "NO.stable == 0" "NO.max_detached_particles > 100"
     "abs(AS.ke_initial / 124.5 - 1) < 0.01")
-set_tests_properties("deck: rings stay whole only with artificial stress" PROPERTIES FIXTURES_REQUIRED "rings_as;rings_noas")
 
 # P5, coarse (dx = 0.8 mm, 2,080 particles, ~3,000 steps): the copper bar
 # comes to rest with a final length within 5 % of the literature's 21.4 mm
 # (measured 20.99 mm here; 21.03 mm at dx = 0.4 mm, see the README).
 set(TAYLOR3D ${PROJECT_SOURCE_DIR}/decks/taylor3d.lua)
-add_test(NAME "deck: taylor3d (coarse) runs to rest" COMMAND sphlua ${TAYLOR3D} dx=0.0008 snapshots=1 --out ${ROUT}/taylor3d)
-set_tests_properties("deck: taylor3d (coarse) runs to rest" PROPERTIES FIXTURES_SETUP taylor3d)
-add_test(NAME "deck: taylor3d final length within 5 % of 21.4 mm"
-  COMMAND ${SPHLUA_CHECK} T=${ROUT}/taylor3d/summary.json
+sphlua_deck_run("deck: taylor3d (coarse) runs to rest" taylor3d ${TAYLOR3D} dx=0.0008 snapshots=1)
+sphlua_deck_check("deck: taylor3d final length within 5 % of 21.4 mm" "taylor3d"
+  T=${ROUT}/taylor3d/summary.json
     "abs(T.final_length_mm / 21.4 - 1) < 0.05" "T.ke_fraction_final < 0.01" "T.max_eps_p > 1")
-set_tests_properties("deck: taylor3d final length within 5 % of 21.4 mm" PROPERTIES FIXTURES_REQUIRED taylor3d)
 
 # P7, coarse (dx = 0.4 mm, 1,090 particles): stable to the end at 3.1 and at
 # 6 km/s by the benchmark's criteria; without AV the same input fails, and
 # the run stops with a diagnosis instead of producing numbers.
 set(HVI ${PROJECT_SOURCE_DIR}/decks/hvi.lua)
 foreach(v 3100 6000)
-  add_test(NAME "deck: hvi at ${v} m/s" COMMAND sphlua ${HVI} dx=0.0004 v0=${v} snapshots=1 --out ${ROUT}/hvi_${v})
-  set_tests_properties("deck: hvi at ${v} m/s" PROPERTIES FIXTURES_SETUP hvi_${v})
-  add_test(NAME "deck: hvi at ${v} m/s is stable"
-    COMMAND ${SPHLUA_CHECK} H=${ROUT}/hvi_${v}/summary.json
+  sphlua_deck_run("deck: hvi at ${v} m/s" hvi_${v} ${HVI} dx=0.0004 v0=${v} snapshots=1)
+  sphlua_deck_check("deck: hvi at ${v} m/s is stable" hvi_${v}
+    H=${ROUT}/hvi_${v}/summary.json
       "H.stable == 1" "H.max_speed_ratio < 2" "H.dt_ratio_min > 1e-3" "H.energy_drift_max < 0.05"
       "H.t_final >= 8e-6 * (1 - 1e-9)" "H.perforated == 1")
-  set_tests_properties("deck: hvi at ${v} m/s is stable" PROPERTIES FIXTURES_REQUIRED hvi_${v})
 endforeach()
 add_test(NAME "deck: hvi without AV stops with a diagnosis (exit 3)"
   COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/expect_exit.sh 3
@@ -104,16 +99,13 @@ add_test(NAME "deck: hvi without AV stops with a diagnosis (exit 3)"
 # on the same run drifts 12 % in energy and 5e-4 in momentum, so the check
 # can tell them apart.
 foreach(form conservative paper)
-  add_test(NAME "deck: rings, correction form ${form}"
-    COMMAND sphlua ${RINGS} dx=0.002 t_end=1.5e-4 correction=shaw-reid form=${form} snapshots=1 --out ${ROUT}/rings_${form})
-  set_tests_properties("deck: rings, correction form ${form}" PROPERTIES FIXTURES_SETUP rings_${form})
+  sphlua_deck_run("deck: rings, correction form ${form}" rings_${form}
+    ${RINGS} dx=0.002 t_end=1.5e-4 correction=shaw-reid form=${form} snapshots=1)
 endforeach()
-add_test(NAME "deck: rings, conservative correction keeps momentum and energy"
-  COMMAND ${SPHLUA_CHECK} C=${ROUT}/rings_conservative/summary.json P=${ROUT}/rings_paper/summary.json
+sphlua_deck_check("deck: rings, conservative correction keeps momentum and energy" "rings_conservative;rings_paper"
+  C=${ROUT}/rings_conservative/summary.json P=${ROUT}/rings_paper/summary.json
     "C.momentum_drift_max < 1e-12" "C.energy_drift_max < 2e-4" "P.energy_drift_max > 10 * C.energy_drift_max"
     "P.momentum_drift_max > 1e-6")
-set_tests_properties("deck: rings, conservative correction keeps momentum and energy"
-  PROPERTIES FIXTURES_REQUIRED "rings_conservative;rings_paper")
 
 # P4 at the default (PySPH's) resolution, dx = 0.385 mm, AV + correction: the
 # bar comes to rest, and its final length and face width lie in a band from
@@ -123,12 +115,10 @@ set_tests_properties("deck: rings, conservative correction keeps momentum and en
 # energy heats instead of deforming), outside the band; PySPH on the same
 # input does not come to rest (it springs back off the wall).
 set(TAYLOR2D ${PROJECT_SOURCE_DIR}/decks/taylor2d.lua)
-add_test(NAME "deck: taylor2d comes to rest" COMMAND sphlua ${TAYLOR2D} snapshots=1 --out ${ROUT}/taylor2d)
-set_tests_properties("deck: taylor2d comes to rest" PROPERTIES FIXTURES_SETUP taylor2d)
-add_test(NAME "deck: taylor2d final shape inside the convergence band"
-  COMMAND ${SPHLUA_CHECK} T=${ROUT}/taylor2d/summary.json
+sphlua_deck_run("deck: taylor2d comes to rest" taylor2d ${TAYLOR2D} snapshots=1)
+sphlua_deck_check("deck: taylor2d final shape inside the convergence band" "taylor2d"
+  T=${ROUT}/taylor2d/summary.json
     "T.ke_fraction_final < 0.01" "0.78 <= T.final_length <= 0.83" "2.4 <= T.face_width <= 2.7")
-set_tests_properties("deck: taylor2d final shape inside the convergence band" PROPERTIES FIXTURES_REQUIRED taylor2d)
 
 # P6 at dx = 2 mm (5 particles through the depth), AV off: the permanent tip
 # deflection within 30 % of the rigid-plastic 16.6 mm (measured 0.72 of it)
@@ -139,12 +129,9 @@ set_tests_properties("deck: taylor2d final shape inside the convergence band" PR
 # removes, is not its whole (README, P6).
 set(PARKES ${PROJECT_SOURCE_DIR}/decks/parkes.lua)
 foreach(v 5 10)
-  add_test(NAME "deck: parkes AV off at V0 = ${v}" COMMAND sphlua ${PARKES} dx=0.002 av=false V0=${v} snapshots=1 --out ${ROUT}/parkes_${v})
-  set_tests_properties("deck: parkes AV off at V0 = ${v}" PROPERTIES FIXTURES_SETUP parkes_${v})
+  sphlua_deck_run("deck: parkes AV off at V0 = ${v}" parkes_${v} ${PARKES} dx=0.002 av=false V0=${v} snapshots=1)
 endforeach()
-add_test(NAME "deck: parkes tip deflection near rigid-plastic and growing with V0^2"
-  COMMAND ${SPHLUA_CHECK} A=${ROUT}/parkes_5/summary.json B=${ROUT}/parkes_10/summary.json
+sphlua_deck_check("deck: parkes tip deflection near rigid-plastic and growing with V0^2" "parkes_5;parkes_10"
+  A=${ROUT}/parkes_5/summary.json B=${ROUT}/parkes_10/summary.json
     "abs(B.tip_deflection_ratio - 1) < 0.3" "B.tip_deflection_mm < B.rigid_plastic_mm"
     "3.4 < B.tip_deflection_mm / A.tip_deflection_mm < 4.6" "B.hinge_x_mm < 10")
-set_tests_properties("deck: parkes tip deflection near rigid-plastic and growing with V0^2"
-  PROPERTIES FIXTURES_REQUIRED "parkes_5;parkes_10")

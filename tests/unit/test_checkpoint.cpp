@@ -14,31 +14,16 @@
 #include "api/simulation.hpp"
 #include "geometry/shape.hpp"
 #include "io/checkpoint.hpp"
+#include "test_support.hpp"
 
 using namespace sphlua;
 namespace fs = std::filesystem;
+using sphlua::test::slurp;
+using sphlua::test::steel;
+using TempDir = sphlua::test::TempDir;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() / ("sphlua_ckpt_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Two 2-D blocks colliding next to a wall with every effect that brings
 // state of its own: strength (S, L, eps_p), AV with the Morris-Monaghan
@@ -55,14 +40,7 @@ SceneSpec busy_scene(const std::string& dir) {
   s.correction.form = CorrectionForm::Conservative;
   s.artificial_stress.enabled = true;
   s.xsph.enabled = true;
-  MaterialSpec m;
-  m.name = "steel";
-  m.rho0 = 7850;
-  m.eos.K = 160e9;
-  m.strength.kind = StrengthKind::VonMises;
-  m.strength.mu = 80e9;
-  m.strength.yield = 0.3e9;
-  s.materials.push_back(m);
+  s.materials.push_back(steel(0.3e9));
   const double dx = 0.5e-3;
   for (int k = 0; k < 2; ++k) {
     BodySpec b;

@@ -24,31 +24,15 @@
 #include "io/snapshot_writer.hpp"
 #include "io/summary_json.hpp"
 #include "io/xdmf.hpp"
+#include "test_support.hpp"
 
 using namespace sphlua;
 namespace fs = std::filesystem;
+using sphlua::test::slurp;
+using TempDir = sphlua::test::TempDir;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() / ("sphlua_test_io_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 size_t count(const std::string& hay, const std::string& needle) {
   size_t n = 0;

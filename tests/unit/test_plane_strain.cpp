@@ -4,52 +4,24 @@
 
 #include "api/simulation.hpp"
 #include "geometry/shape.hpp"
+#include "test_support.hpp"
 
 using namespace sphlua;
 
-namespace {
-MaterialSpec steel(StrengthKind kind) {
-  MaterialSpec m;
-  m.name = "steel";
-  m.rho0 = 7850;
-  m.eos.kind = EosKind::Linear;
-  m.eos.K = 160e9;
-  m.strength.kind = kind;
-  m.strength.mu = 80e9;
-  m.strength.yield = 1e30;
-  return m;
-}
-}  // namespace
+using namespace sphlua::test;
 
 TEST_CASE("plane strain: uniaxial straining builds S_zz = -(S_xx + S_yy)", "[strength][plane-strain]") {
   // v_x = -k x, v_y = 0: L = diag(-k, 0, 0), dev D = diag(-2k/3, k/3, k/3), so
   // after time t: S_xx = -4 mu k t / 3, S_yy = S_zz = 2 mu k t / 3. A 2-D code
   // that drops S_zz would give S_yy = -S_xx instead.
-  SceneSpec s;
-  s.dim = 2;
-  s.hdx = 1.3;
-  s.dt = 1e-8;
-  s.max_steps = 20;
-  s.viscosity.enabled = false;
-  s.materials.push_back(steel(StrengthKind::Elastic));
-  BodySpec b;
-  b.name = "block";
-  b.dx = 1e-3;
-  b.x = lattice_fill(*make_rectangle({-0.02, -0.02, 0}, {0.02, 0.02, 0}), 2, b.dx);
-  const double k = 100.0;  // 1/s
-  for (const auto& x : b.x) b.v.push_back({-k * x[0], 0, 0});
-  s.bodies.push_back(b);
-  auto sim = Simulation::create(s);
+  auto sim = Simulation::create(straining_block(steel(1e30, StrengthKind::Elastic)));
+  const double k = 100.0;  // 1/s, straining_block's rate
   sim->advance(20);
   auto& st = sim->state();
   const double t = st.time(), mu = 80e9;
   // an interior particle: the one nearest the centre. 2 %: the lattice
   // gradient of the cubic spline at hdx 1.3 is that far from exact.
-  const auto x = st.values("x"), y = st.values("y");
-  long c = 0;
-  for (long i = 0; i < static_cast<long>(x.size()); ++i)
-    if (x[i] * x[i] + y[i] * y[i] < x[c] * x[c] + y[c] * y[c]) c = i;
-  const Selection one{0, c, 1};
+  const Selection one = centre_particle(st);
   const double sxx = st.reduce("s_xx", Reduce::Mean, one), syy = st.reduce("s_yy", Reduce::Mean, one),
                szz = st.reduce("s_zz", Reduce::Mean, one);
   const double ref = 2 * mu * k * t / 3;

@@ -8,6 +8,7 @@
 #include "api/simulation.hpp"
 #include "geometry/shape.hpp"
 #include "rods_scene.hpp"
+#include "test_support.hpp"
 
 using namespace sphlua;
 using namespace sphlua::test;
@@ -51,36 +52,12 @@ struct Straining {
 };
 
 Straining straining(IntegratorKind integ, double yield) {
-  SceneSpec s;
-  s.dim = 2;
-  s.hdx = 1.3;
-  s.dt = 1e-8;
-  s.max_steps = 20;
-  s.viscosity.enabled = false;
+  SceneSpec s = straining_block(steel(yield));
   s.integrator = integ;
-  MaterialSpec m;
-  m.name = "steel";
-  m.rho0 = 7850;
-  m.eos.kind = EosKind::Linear;
-  m.eos.K = 160e9;
-  m.strength.kind = StrengthKind::VonMises;
-  m.strength.mu = 80e9;
-  m.strength.yield = yield;
-  s.materials.push_back(m);
-  BodySpec b;
-  b.name = "block";
-  b.dx = 1e-3;
-  b.x = lattice_fill(*make_rectangle({-0.02, -0.02, 0}, {0.02, 0.02, 0}), 2, b.dx);
-  for (const auto& x : b.x) b.v.push_back({-100.0 * x[0], 0, 0});
-  s.bodies.push_back(b);
   auto sim = Simulation::create(s);
   sim->advance(20);
   auto& st = sim->state();
-  const auto x = st.values("x"), y = st.values("y");
-  long c = 0;
-  for (long i = 0; i < static_cast<long>(x.size()); ++i)
-    if (x[i] * x[i] + y[i] * y[i] < x[c] * x[c] + y[c] * y[c]) c = i;
-  const Selection one{0, c, 1};
+  const Selection one = centre_particle(st);
   return {st.reduce("s_xx", Reduce::Mean, one), st.reduce("eps_p", Reduce::Mean, one), st.time()};
 }
 

@@ -12,6 +12,7 @@
 #include "api/simulation.hpp"
 #include "geometry/shape.hpp"
 #include "parallel/threads.hpp"
+#include "test_support.hpp"
 
 using namespace sphlua;
 
@@ -31,15 +32,7 @@ SceneSpec busy_scene() {
   s.artificial_stress.eps = 0.3;
   s.xsph.enabled = true;
   s.contact = ContactMode::CompressionOnly;
-  MaterialSpec m;
-  m.name = "steel";
-  m.rho0 = 7850.0;
-  m.eos.kind = EosKind::Linear;
-  m.eos.K = 160e9;
-  m.strength.kind = StrengthKind::VonMises;
-  m.strength.mu = 80e9;
-  m.strength.yield = 0.6e9;
-  s.materials.push_back(m);
+  s.materials.push_back(sphlua::test::steel(0.6e9));
   const Vec3 ca{-kR, 0, 0}, cb{kR, 1.3e-3, 0};  // surfaces 0.08 mm apart: contact at once
   BodySpec a;
   a.name = "left";

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "rods_scene.hpp"
+#include "test_support.hpp"
 
 using namespace sphlua;
 using namespace sphlua::test;
@@ -51,14 +52,7 @@ TEST_CASE("walls: nothing crosses a plane in a 2-D impact", "[walls]") {
   SceneSpec s;
   s.dim = 2;
   s.t_end = 2e-5;
-  MaterialSpec m;
-  m.name = "steel";
-  m.rho0 = 7850;
-  m.eos.K = 160e9;
-  m.strength.kind = StrengthKind::VonMises;
-  m.strength.mu = 80e9;
-  m.strength.yield = 0.6e9;
-  s.materials.push_back(m);
+  s.materials.push_back(steel(0.6e9));
   BodySpec b;
   b.name = "block";
   b.dx = 0.5e-3;

@@ -1,0 +1,83 @@
+// Helpers several engine tests share: a self-removing temporary directory,
+// a file read whole, the steel the 2-D tests use, and the uniaxially
+// strained block whose stress has a closed form.
+#pragma once
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "api/simulation.hpp"
+#include "geometry/shape.hpp"
+
+namespace sphlua::test {
+
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& tag = "test") {
+    std::random_device rd;
+    path = std::filesystem::temp_directory_path() /
+           ("sphlua_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+};
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Steel, linear EOS (K = 160 GPa), mu = 80 GPa; von Mises with `yield` by default.
+inline MaterialSpec steel(double yield = 0.3e9, StrengthKind kind = StrengthKind::VonMises) {
+  MaterialSpec m;
+  m.name = "steel";
+  m.rho0 = 7850;
+  m.eos.kind = EosKind::Linear;
+  m.eos.K = 160e9;
+  m.strength.kind = kind;
+  m.strength.mu = 80e9;
+  m.strength.yield = yield;
+  return m;
+}
+
+// A 40 mm square steel block (dx = 1 mm) strained by v_x = -k x, k = 100/s, AV
+// off, fixed dt 1e-8: L = diag(-k, 0, 0) everywhere, so an interior particle
+// has S_xx = -4 mu k t / 3, S_yy = S_zz = 2 mu k t / 3 while elastic.
+inline SceneSpec straining_block(const MaterialSpec& m, long steps = 20) {
+  SceneSpec s;
+  s.dim = 2;
+  s.hdx = 1.3;
+  s.dt = 1e-8;
+  s.max_steps = steps;
+  s.viscosity.enabled = false;
+  s.materials.push_back(m);
+  BodySpec b;
+  b.name = "block";
+  b.dx = 1e-3;
+  b.x = lattice_fill(*make_rectangle({-0.02, -0.02, 0}, {0.02, 0.02, 0}), 2, b.dx);
+  for (const auto& x : b.x) b.v.push_back({-100.0 * x[0], 0, 0});
+  s.bodies.push_back(b);
+  return s;
+}
+
+// The particle nearest the origin (of body 0), as a one-particle selection.
+inline Selection centre_particle(StepView& st) {
+  const auto x = st.values("x"), y = st.values("y");
+  long c = 0;
+  for (long i = 0; i < static_cast<long>(x.size()); ++i)
+    if (x[i] * x[i] + y[i] * y[i] < x[c] * x[c] + y[c] * y[c]) c = i;
+  return Selection{0, c, 1};
+}
+
+}  // namespace sphlua::test
