@@ -26,6 +26,8 @@ local p = sph.params{
   xsph = 0.5,                -- eps; 0 = off
   dt = 0.0,              -- 0: CFL; PySPH's input uses 1e-5
   cfl = 0.3,
+  clamp = "sandwich",    -- PySPH's: the root L/4 lies free between fixed layers; "fixed": the root is fixed too
+  thickness = "pysph",   -- PySPH's H/dx + 1 layers (the plate is H + dx thick); "exact": H/dx layers
   periods = 3.6,         -- run length in theoretical periods (3 swings and more at +12 %)
   snapshots = 40,
 }
@@ -62,16 +64,32 @@ local function box(x0, x1, y0, y1)
   return sph.rectangle{ min = { x0 - dx / 2, y0 - dx / 2 }, max = { x1 + dx / 2, y1 + dx / 2 } }
 end
 
-local yt, yb = p.H / 2, -p.H / 2
+if p.clamp ~= "sandwich" and p.clamp ~= "fixed" then
+  error("clamp must be \"sandwich\" or \"fixed\", not \"" .. tostring(p.clamp) .. "\"", 0)
+end
+if p.thickness ~= "pysph" and p.thickness ~= "exact" then
+  error("thickness must be \"pysph\" or \"exact\", not \"" .. tostring(p.thickness) .. "\"", 0)
+end
+-- "exact" puts H/dx layers centred on the mid-plane, so the particles' cells
+-- fill the thickness H that thin-plate theory assumes
+local half = p.thickness == "exact" and (p.H - dx) / 2 or p.H / 2
+local yt, yb = half, -half
 local F = function(x)  -- the clamped-free beam's first mode, x from the root
   local kL = p.kL
   return (math.cos(kL) + math.cosh(kL)) * (math.cosh(k * x) - math.cos(k * x))
        + (math.sin(kL) - math.sinh(kL)) * (math.sinh(k * x) - math.sin(k * x))
 end
 local FL = F(p.L)
+-- "fixed" makes the root a rigid clamp: the sandwiched particles are held
+-- instead of being held only through their kernel coupling to the walls
+local free_from = p.clamp == "fixed" and dx or -root
 local plate = sim:body{ name = "plate", material = rubber, dx = dx,
-  shape = box(-root, p.L, yb, yt),
+  shape = box(free_from, p.L, yb, yt),
   velocity = function(x, y) if x > 0 then return 0, p.Vf * c0 * F(x) / FL end return 0, 0 end }
+if p.clamp == "fixed" then
+  sim:body{ name = "root", material = rubber, dx = dx, shape = box(-root, 0, yb, yt),
+    fixed = true, velocity = { 0, 0 } }
+end
 
 local clamp = box(-root, 0, yt + dx, yt + layers * dx)            -- above
             + box(-root, 0, yb - layers * dx, yb - dx)            -- below
