@@ -8,7 +8,8 @@
 // is compressive; when it turns tensile (it pulls body a towards body b's
 // centroid) the contact opens and their particles stop interacting, in
 // momentum and in continuity alike; it closes again when two of their
-// particles come within touching distance (the lattice spacing). Deciding per
+// particles come within touching distance (the lattice spacing) while
+// approaching each other. Deciding per
 // body pair rather than per particle pair matters: a per-pair rule flickers
 // with particle noise, and each flicker that drops a receding pair from the
 // continuity sum ratchets the density up (measured: rods gaining 60 % kinetic
@@ -92,12 +93,18 @@ class ContinuityPass final : public Pass<D> {
             ctx.body_pair_force[a * nb + b].dot(centroid_[b] - centroid_[a]) > 0) {
           ctx.contact_closed[a * nb + b] = ctx.contact_closed[b * nb + a] = 0;
         }
-    // close the open ones whose particles touch (pairs between bodies are far pairs)
+    // close the open ones whose particles touch while approaching (pairs
+    // between bodies are far pairs). Touching alone is not enough: just after
+    // a release the interface particles are still at touching distance, and
+    // re-closing there would pull the bodies back together every other step
+    // (measured: the rings stuck together and shed particles long after the
+    // bounce)
     ctx.pairs.for_each_far([&](std::size_t, const Pair<D>& pr) {
       const int a = P.body[pr.i], b = P.body[pr.j];
       if (a == b || ctx.contact_closed[a * nb + b]) return;
       const Real touch = (1.0 + 1e-6) * 0.5 * (P.h[pr.i] + P.h[pr.j]) / hdx_;
-      if (pr.xij.squaredNorm() <= touch * touch) ctx.contact_closed[a * nb + b] = ctx.contact_closed[b * nb + a] = 1;
+      if (pr.xij.squaredNorm() > touch * touch) return;
+      if ((P.v[pr.i] - P.v[pr.j]).dot(pr.xij) < 0) ctx.contact_closed[a * nb + b] = ctx.contact_closed[b * nb + a] = 1;
     });
     ctx.active.resize(ctx.pairs.size());
     for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {

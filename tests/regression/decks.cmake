@@ -67,6 +67,16 @@ sphlua_deck_check("deck: rings stay whole only with artificial stress" "rings_as
   AS=${ROUT}/rings_as/summary.json NO=${ROUT}/rings_noas/summary.json
     "AS.stable == 1" "AS.max_detached_particles == 0" "NO.stable == 0" "NO.max_detached_particles > 100"
     "abs(AS.ke_initial / 124.5 - 1) < 0.01")
+# ... and, run on to 4.5e-4 s, they separate (measured at 410 us). Before the
+# contact re-closed only on approach, the released rings re-closed at once at
+# touching distance and stayed stuck to 5e-4 s. Two particles at the contact
+# patch's edges are still torn off during the rebound (issue 3 open): the
+# bound records that, it does not excuse it.
+sphlua_deck_run("deck: rings separate after the bounce" rings_sep ${RINGS} dx=0.001 t_end=4.5e-4 snapshots=1)
+sphlua_deck_check("deck: rings separation time and kinetic energy" "rings_sep"
+  S=${ROUT}/rings_sep/summary.json
+    "S.separated == 1" "3e-4 < S.separation_time_s < 4.5e-4" "S.max_detached_particles <= 2"
+    "0.3 < S.ke_recovery < 0.7" "S.energy_drift_max < 1e-4")
 
 # P5, coarse (dx = 0.8 mm, 2,080 particles, ~3,000 steps): the copper bar
 # comes to rest with a final length within 5 % of the literature's 21.4 mm
