@@ -1,4 +1,4 @@
-// sim:plane{ name, point, normal, kind }: a rigid wall or symmetry plane,
+// sim:plane{ name, point, normal, kind, friction }: a rigid wall or symmetry plane,
 // which the engine models with mirror ghost particles.
 #include <cmath>
 
@@ -33,6 +33,10 @@ int sim_plane(lua_State* L) {
   plane.normal = *normal;  // the engine normalises it
   plane.kind = opt.choice<PlaneKind>("kind", {{"free-slip", PlaneKind::FreeSlip}, {"no-slip", PlaneKind::NoSlip}})
                    .value_or(PlaneKind::FreeSlip);
+  // Coulomb friction of a free-slip wall (0: frictionless).
+  plane.friction = opt.number("friction", 0.0, Range::non_negative());
+  if (plane.friction > 0 && plane.kind == PlaneKind::NoSlip)
+    opt.fail("friction", "applies to a free-slip wall; a no-slip wall already holds its particles");
   opt.finish();
 
   const std::string site = where(L);

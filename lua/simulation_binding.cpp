@@ -164,6 +164,12 @@ int simulation(lua_State* L) {
                    .value_or(sc.contact);
   // The volume form suits neighbours of very different masses (formulation.md 3).
   sc.volume_continuity = opt.choice<bool>("continuity", {{"mass", false}, {"volume", true}}).value_or(false);
+  // Randles-Libersky correction of the velocity gradient (needs strength; the engine checks).
+  sc.gradient_correction = opt.boolean("gradient_correction").value_or(false);
+  if (opt.has("planar")) {
+    sc.planar = *opt.choice<Planar>("planar", {{"plane-strain", Planar::Strain}, {"plane-stress", Planar::Stress}});
+    if (sc.dim != 2) opt.fail("planar", "applies to dim = 2 only (this simulation has dim = " + std::to_string(sc.dim) + ")");
+  }
   read_output(opt, sc.output);
   read_guards(opt, sc);
   opt.finish();

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "boundaries/mirror_planes.hpp"
+#include "boundaries/wall_friction.hpp"
 #include "io/checkpoint.hpp"
 #include "io/progress.hpp"
 #include "particles/field_visit.hpp"
@@ -27,8 +28,10 @@
 #include "physics/body_force_pass.hpp"
 #include "physics/constitutive_pass.hpp"
 #include "physics/continuity_pass.hpp"
+#include "physics/gradient_correction_pass.hpp"
 #include "physics/correction_pass.hpp"
 #include "physics/momentum_pass.hpp"
+#include "physics/plane_stress.hpp"
 #include "physics/work_pass.hpp"
 #include "physics/xsph_pass.hpp"
 #include "pipeline/dispatch.hpp"
@@ -93,6 +96,24 @@ void Engine<D>::build_particles() {
   fs.av_switch = fs.viscosity && scene_.viscosity.av_switch == AvSwitch::MorrisMonaghan;
   if (fs.artificial_stress && !fs.strength)
     throw SceneError("artificial_stress", "artificial stress acts on the stress tensor: it needs a material with strength");
+  if (scene_.planar == Planar::Stress) {
+    if (D != 2) throw SceneError("planar", "plane stress is a 2-D option (this scene has dim = " + std::to_string(D) + ")");
+    for (const auto& m : scene_.materials)
+      if (m.strength.kind == StrengthKind::None)
+        throw SceneError("planar", "material '" + m.name + "': plane stress (sigma_zz = 0) needs a material with strength; "
+                         "a fluid sheet would simply flow at zero pressure");
+    fs.plane_stress = true;
+  }
+  for (const auto& pl : scene_.planes) {
+    if (!(pl.friction >= 0))
+      throw SceneError("friction", "plane '" + pl.name + "': friction must be >= 0");
+    if (pl.friction > 0 && pl.kind == PlaneKind::NoSlip)
+      throw SceneError("friction", "plane '" + pl.name + "': friction applies to a free-slip wall (a no-slip wall already holds its particles)");
+    if (pl.friction > 0) fs.friction = true;
+  }
+  if (scene_.gradient_correction && !fs.strength)
+    throw SceneError("gradient_correction",
+                     "the kernel-gradient correction acts on the velocity gradient, which only a material with strength uses");
   P_.allocate(n, fs);
   body_force_.assign(scene_.bodies.size(), Vec::Zero());
 
@@ -165,6 +186,8 @@ void Engine<D>::build_pipeline_with() {
   pipe_.add(dispatch_bools([&]<bool S, bool C, bool Vol>() -> PassPtr {
     return std::make_unique<ContinuityPass<D, S, C, Vol>>(scene_.hdx);
   }, strength, contact, scene_.volume_continuity));
+  if (scene_.gradient_correction)
+    pipe_.add(dispatch_bools([&]<bool C>() -> PassPtr { return std::make_unique<GradientCorrectionPass<D, C>>(); }, contact));
 
   // Point passes: one per material, each with its model as a template argument.
   for (std::size_t mi = 0; mi < scene_.materials.size(); ++mi) {
@@ -175,20 +198,24 @@ void Engine<D>::build_pipeline_with() {
     if (idx.empty()) continue;
     const Real mu = mat.strength.kind == StrengthKind::None ? 0.0 : mat.strength.mu;
     const auto& st = mat.strength;
-    if (st.kind == StrengthKind::Elastic)
-      pipe_.add(std::make_unique<StrengthPass<D, NoYield>>(mat.name, mu, NoYield{}, idx));
-    else if (st.kind == StrengthKind::VonMises && st.hardening == 0.0)
-      pipe_.add(std::make_unique<StrengthPass<D, PerfectPlasticity>>(mat.name, mu, PerfectPlasticity{st.yield}, idx));
-    else if (st.kind == StrengthKind::VonMises)
-      pipe_.add(std::make_unique<StrengthPass<D, LinearHardening>>(mat.name, mu, LinearHardening{st.yield, st.hardening}, idx));
+    // The yield model is a template argument of the strength pass; plane
+    // stress (2-D option) has its own pass that also solves d_zz.
+    auto add_strength = [&](auto yield) {
+      using Y = decltype(yield);
+      if constexpr (D == 2)
+        if (P_.fields.plane_stress) { pipe_.add(std::make_unique<PlaneStressPass<Y>>(mat.name, mu, yield, idx)); return; }
+      pipe_.add(std::make_unique<StrengthPass<D, Y>>(mat.name, mu, yield, idx));
+    };
+    if (st.kind == StrengthKind::Elastic) add_strength(NoYield{});
+    else if (st.kind == StrengthKind::VonMises && st.hardening == 0.0) add_strength(PerfectPlasticity{st.yield});
+    else if (st.kind == StrengthKind::VonMises) add_strength(LinearHardening{st.yield, st.hardening});
     else if (st.kind == StrengthKind::JohnsonCook) {
       const auto& j = st.jc;
-      pipe_.add(std::make_unique<StrengthPass<D, JohnsonCook>>(
-          mat.name, mu, JohnsonCook{j.A, j.B, j.n, j.C, j.epsdot0, j.m, j.T_room, j.T_melt, j.cv}, idx));
+      add_strength(JohnsonCook{j.A, j.B, j.n, j.C, j.epsdot0, j.m, j.T_room, j.T_melt, j.cv});
     }
     std::visit([&](const auto& eos) {
       using E = std::decay_t<decltype(eos)>;
-      pipe_.add(std::make_unique<EosPass<D, E>>(mat.name, eos, mu, idx, eos_name(mat.eos.kind)));
+      pipe_.add(std::make_unique<EosPass<D, E>>(mat.name, eos, mu, idx, eos_name(mat.eos.kind), P_.fields.plane_stress));
     }, make_eos(mat));
   }
 
@@ -223,6 +250,9 @@ void Engine<D>::build_pipeline_with() {
   }
   else if (scene_.correction.kind != CorrectionKind::Off)
     notes_.push_back("correction requested but viscosity is off: there is no AV to correct, no correction pass");
+  // Friction last: it needs the wall's normal force (the momentum pass's pair
+  // forces) and the tangential force of everything else.
+  if (P_.fields.friction) pipe_.add(std::make_unique<WallFrictionPass<D>>(mirror));
   if (multibody && !contact)
     notes_.push_back("contact = continuum: bodies interact as one continuum and can stick in tension");
 }
@@ -243,6 +273,7 @@ std::string Engine<D>::describe() const {
   if (scene_.dt > 0) o << "fixed dt " << scene_.dt;
   else o << "CFL " << scene_.cfl;
   o << ", t_end " << scene_.t_end << "\n";
+  if (D == 2) o << "2-D: " << (P_.fields.plane_stress ? "plane stress (sigma_zz = 0, thickness tracked)" : "plane strain") << "\n";
   o << "integrator: " << (scene_.integrator == IntegratorKind::Leapfrog
                               ? "leapfrog (kick-drift-kick, 1 force evaluation per step)"
                               : "predictor-corrector (midpoint, 2 force evaluations per step)") << "\n";

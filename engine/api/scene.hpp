@@ -113,6 +113,10 @@ struct PlaneSpec {
   Vec3 point{0, 0, 0};
   Vec3 normal{0, 0, 0};
   PlaneKind kind = PlaneKind::FreeSlip;
+  // Coulomb friction coefficient of a free-slip wall (boundaries/wall_friction.hpp):
+  // the tangential force on each particle is at most friction x the normal
+  // force the wall exerts on it. 0: frictionless (no friction pass at all).
+  double friction = 0.0;
 };
 
 struct BodySpec {
@@ -148,8 +152,13 @@ struct GuardSpec {
   double dt_collapse = 1e-6;  // the run stops when dt < dt_collapse x the first dt
 };
 
+// The out-of-plane state of a 2-D scene: plane strain (eps_zz = 0, S_zz an
+// unknown) or plane stress (sigma_zz = 0, eps_zz solved; physics/plane_stress.hpp).
+enum class Planar { Strain, Stress };
+
 struct SceneSpec {
   int dim = 0;
+  Planar planar = Planar::Strain;  // dim 2 only
   IntegratorKind integrator = IntegratorKind::Leapfrog;
   KernelKind kernel = KernelKind::CubicSpline;
   double hdx = 1.3;
@@ -163,6 +172,9 @@ struct SceneSpec {
   CorrectionSpec correction;
   ContactMode contact = ContactMode::CompressionOnly;
   bool volume_continuity = false;
+  // Kernel-gradient correction of the velocity gradient (Randles & Libersky
+  // 1996; physics/gradient_correction_pass.hpp). Needs a material with strength.
+  bool gradient_correction = false;
   // Verlet skin as a fraction of the kernel support: pair candidates reach
   // (1 + skin) support h and are rebuilt when a particle has moved skin/2
   // support h_min; 0 rebuilds every step (neighbors/pair_list.hpp).

@@ -22,6 +22,7 @@ struct MirrorPlane {
   using Vec = typename Dim<D>::Vec;
   Vec point, n;  // n: unit normal into the material
   bool no_slip = false;
+  Real friction = 0.0;  // Coulomb coefficient (boundaries/wall_friction.hpp)
   typename Dim<D>::Mat M;  // reflection I - 2 n n^T
   Mat3 M3;
 };
@@ -38,6 +39,7 @@ class MirrorGhosts {
       for (int d = 0; d < D; ++d) { pl.point[d] = ps.point[d]; pl.n[d] = ps.normal[d]; }
       pl.n.normalize();
       pl.no_slip = ps.kind == PlaneKind::NoSlip;
+      pl.friction = ps.friction;
       pl.M = Mat::Identity() - 2.0 * pl.n * pl.n.transpose();
       pl.M3 = Mat3::Identity();
       pl.M3.template topLeftCorner<D, D>() = pl.M;
@@ -52,6 +54,7 @@ class MirrorGhosts {
   const std::vector<int>& source_planes() const { return plane_of_; }
   void set_sources(std::vector<int> src, std::vector<int> plane) { src_ = std::move(src); plane_of_ = std::move(plane); }
   std::size_t planes() const { return planes_.size(); }
+  const MirrorPlane<D>& plane(std::size_t k) const { return planes_[k]; }
 
   // Particles that crossed a plane in the drift are put back by specular
   // reflection: at finite resolution a fast impact can push one through the

@@ -57,6 +57,8 @@ std::map<std::string, ScalarGetter> scalar_fields(const Particles<D>& P) {
       f[std::string("a_av_") + axes[d]] = [&P, d](std::size_t i) { return P.a_av[i][d]; };
     f["de_av"] = [&P](std::size_t i) { return P.de_av[i]; };
   }
+  if (P.fields.plane_stress) f["thickness"] = [&P](std::size_t i) { return P.thickness[i]; };
+  if (P.fields.friction) f["friction_power"] = [&P](std::size_t i) { return P.friction_power[i]; };
   if (P.fields.av_switch) f["alpha_av"] = [&P](std::size_t i) { return P.alpha_av[i]; };
   if (P.fields.artificial_stress) {
     for (int a = 0; a < D; ++a)

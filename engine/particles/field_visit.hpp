@@ -24,6 +24,8 @@ void visit_fields(P& p, F&& f) {
   if (p.fields.artificial_stress) f("R", p.R);
   if (p.fields.xsph) f("v_xsph", p.v_xsph);
   if (p.fields.av_switch) f("alpha_av", p.alpha_av);
+  if (p.fields.friction) f("friction_power", p.friction_power);
+  if (p.fields.plane_stress) f("thickness", p.thickness);
 }
 
 template <class P, class F>

@@ -17,6 +17,8 @@ struct FieldSet {
   bool artificial_stress = false;  // R
   bool xsph = false;        // v_xsph
   bool av_switch = false;   // alpha_av
+  bool friction = false;    // friction_power (walls with Coulomb friction)
+  bool plane_stress = false;  // thickness (2-D plane stress)
 };
 
 template <int D>
@@ -51,6 +53,10 @@ struct Particles {
   std::vector<Mat> R;
   // XSPH
   std::vector<Vec> v_xsph;         // XSPH velocity correction: dx/dt = v + v_xsph
+  // wall friction
+  std::vector<Real> friction_power;  // kinetic energy turned into heat by wall friction [W]
+  // plane stress
+  std::vector<Real> thickness;     // t / t0, from the out-of-plane strain rate
 
   FieldSet fields;
 
@@ -66,6 +72,8 @@ struct Particles {
     if (fields.artificial_stress) R.resize(n, Mat::Zero());
     if (fields.xsph) v_xsph.resize(n, Vec::Zero());
     if (fields.av_switch) alpha_av.resize(n, 0.0);
+    if (fields.friction) friction_power.resize(n, 0.0);
+    if (fields.plane_stress) thickness.resize(n, 1.0);
   }
 
  public:
@@ -98,6 +106,8 @@ struct Particles {
     if (fields.artificial_stress) out.push_back("R");
     if (fields.xsph) out.push_back("v_xsph");
     if (fields.av_switch) out.push_back("alpha_av");
+    if (fields.friction) out.push_back("friction_power");
+    if (fields.plane_stress) out.push_back("thickness");
     return out;
   }
 };

@@ -20,22 +20,19 @@ namespace sphlua {
 template <int D, class EosT>
 class EosPass final : public Pass<D> {
  public:
-  EosPass(std::string material, EosT eos, Real mu, std::vector<int> idx, std::string kind)
-      : material_(std::move(material)), eos_(eos), mu_(mu), idx_(std::move(idx)), kind_(std::move(kind)) {}
+  // plane_stress: the EOS takes the 3-D density rho / (t/t0) (physics/plane_stress.hpp).
+  EosPass(std::string material, EosT eos, Real mu, std::vector<int> idx, std::string kind, bool plane_stress = false)
+      : material_(std::move(material)), eos_(eos), mu_(mu), idx_(std::move(idx)), kind_(std::move(kind)),
+        plane_stress_(plane_stress) {}
   std::string name() const override { return "eos[" + material_ + "]"; }
   Stage stage() const override { return Stage::Eos; }
   std::string terms() const override {
-    return kind_ + " EOS, sound speed " + (mu_ > 0 ? "sqrt((dP/drho) + 4 mu / (3 rho))" : "sqrt(dP/drho)");
+    return kind_ + " EOS" + (plane_stress_ ? " of the 3-D density rho / thickness" : "") + ", sound speed " +
+           (mu_ > 0 ? "sqrt((dP/drho) + 4 mu / (3 rho))" : "sqrt(dP/drho)");
   }
   void run(StepContext<D>& ctx) override {
-    auto& P = ctx.P;
-    const Real shear = 4.0 * mu_ / 3.0;
-    for_each_particle(idx_.size(), [&](std::size_t q) {
-      const int i = idx_[q];
-      const EosState s = eos_(P.rho[i], P.e[i]);
-      P.p[i] = s.p;
-      P.c[i] = std::sqrt(s.dpdrho + shear / P.rho[i]);
-    });
+    if (plane_stress_) evaluate<true>(ctx.P);
+    else evaluate<false>(ctx.P);
   }
 
  private:
@@ -44,6 +41,20 @@ class EosPass final : public Pass<D> {
   Real mu_;
   std::vector<int> idx_;
   std::string kind_;
+  bool plane_stress_;
+
+  template <bool Thin>
+  void evaluate(Particles<D>& P) {
+    const Real shear = 4.0 * mu_ / 3.0;
+    for_each_particle(idx_.size(), [&](std::size_t q) {
+      const int i = idx_[q];
+      Real rho = P.rho[i];
+      if constexpr (Thin) rho /= P.thickness[i];
+      const EosState s = eos_(rho, P.e[i]);
+      P.p[i] = s.p;
+      P.c[i] = std::sqrt(s.dpdrho + shear / rho);
+    });
+  }
 };
 
 // No yield model: elastic.

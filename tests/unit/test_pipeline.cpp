@@ -72,6 +72,18 @@ TEST_CASE("pipeline: a disabled effect has no pass and no field", "[pipeline]") 
          s.planes = {p};
        },
        {"mirror_ghosts", "mirror_sync_velocity", "mirror_sync_state"}, {}},
+      {"wall friction",
+       [](SceneSpec& s) {
+         PlaneSpec p;
+         p.name = "wall";
+         p.normal = {0, 1, 0};
+         p.point = {0, -1e-3, 0};
+         p.friction = 0.3;
+         s.planes = {p};
+       },
+       {"mirror_ghosts", "wall_friction"}, {"friction_power"}},
+      {"gradient correction", [&](SceneSpec& s) { elastic(s); s.gradient_correction = true; }, {"gradient_correction"}, {}},
+      {"plane stress", [&](SceneSpec& s) { elastic(s); s.planar = Planar::Stress; }, {"strength[m]"}, {"thickness"}},
   };
   const auto base = Simulation::create(bare());
   const std::vector<std::string> base_passes = base->passes(), base_fields = base->fields();
@@ -88,6 +100,19 @@ TEST_CASE("pipeline: a disabled effect has no pass and no field", "[pipeline]") 
       CHECK(has(sim->fields(), f));
       CHECK_FALSE(has(base_fields, f));
     }
+  }
+  // the options of an effect that is on stay out when not asked for: a
+  // frictionless plane has no friction, strength alone no gradient
+  // correction and no thickness (plane strain)
+  {
+    SceneSpec s = bare();
+    elastic(s);
+    s.planes = {PlaneSpec{"wall", {0, -1e-3, 0}, {0, 1, 0}, PlaneKind::FreeSlip}};
+    const auto sim = Simulation::create(s);
+    CHECK_FALSE(has(sim->passes(), "wall_friction"));
+    CHECK_FALSE(has(sim->passes(), "gradient_correction"));
+    CHECK_FALSE(has(sim->fields(), "friction_power"));
+    CHECK_FALSE(has(sim->fields(), "thickness"));
   }
   // hydrodynamics only: the bare minimum of passes
   CHECK(base_passes == std::vector<std::string>{"work_old", "neighbour_search", "continuity", "eos[m]", "momentum"});
