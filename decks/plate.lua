@@ -24,6 +24,7 @@ local p = sph.params{
   correction = "shaw-reid", lambda = 1.0, form = "paper",
   artificial_stress = 0.3,   -- eps; 0 = off
   xsph = 0.5,                -- eps; 0 = off
+  gradient_correction = false,  -- Randles-Libersky correction of the velocity gradient
   dt = 0.0,              -- 0: CFL; PySPH's input uses 1e-5
   cfl = 0.3,
   periods = 3.6,         -- run length in theoretical periods (3 swings and more at +12 %)
@@ -49,6 +50,7 @@ local sim = sph.simulation{
   correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },
   artificial_stress = p.artificial_stress > 0 and { eps = p.artificial_stress } or false,
   xsph = p.xsph > 0 and { eps = p.xsph } or false,
+  gradient_correction = p.gradient_correction,
   contact = "continuum",      -- the plate is bonded to its clamp
   output = { every = p.periods * T / p.snapshots },
 }

@@ -1,11 +1,13 @@
 -- P4 (benchmarks.md): Taylor bar in 2-D plane strain, the paper's second
 -- problem (Libersky et al. 1993 parameters, as in PySPH's taylor_bar.py, with
 -- S = 1.8 where PySPH's script writes 1800). A steel bar hits a rigid
--- frictionless wall at 200 m/s, mushrooms and comes to rest.
+-- wall (frictionless unless friction= is given) at 200 m/s, mushrooms and comes to rest.
 --
 --   sphlua decks/taylor2d.lua                   AV + correction
 --   sphlua decks/taylor2d.lua correction=off v0=221
 --   sphlua decks/taylor2d.lua dx=0.00019 --progress
+--   sphlua decks/taylor2d.lua friction=0.3      Coulomb friction on the wall
+--   sphlua decks/taylor2d.lua planar=plane-stress   a thin sheet instead of a slab
 --
 -- The wall is a mirror plane at y = 0 (a frictionless rigid wall is a
 -- symmetry plane); the bar's first row sits half a spacing above it.
@@ -20,13 +22,15 @@ local p = sph.params{
   av = true, alpha = 1.0, beta = 1.0,
   correction = "shaw-reid", lambda = 1.0, form = "paper",
   xsph = 0.0,
+  friction = 0.0,            -- Coulomb coefficient of the wall; 0 = frictionless
+  planar = "plane-strain",   -- | "plane-stress"
   cfl = 0.3,
   t_end = 8e-5,
   snapshots = 20,
 }
 
 local sim = sph.simulation{
-  dim = 2, name = "taylor2d",
+  dim = 2, name = "taylor2d", planar = p.planar,
   kernel = p.kernel, integrator = p.integrator, hdx = p.hdx, cfl = p.cfl,
   t_end = p.t_end,
   viscosity = p.av and { alpha = p.alpha, beta = p.beta } or false,
@@ -48,7 +52,7 @@ local ny = math.ceil(p.L / dx - 1e-9)
 local bar = sim:body{ name = "bar", material = steel, dx = dx,
   shape = sph.rectangle{ min = { -p.W / 2 - dx / 2, 0 }, max = { -p.W / 2 + (nx - 0.5) * dx, ny * dx } },
   velocity = { 0, -p.v0 } }
-sim:plane{ name = "wall", point = { 0, 0 }, normal = { 0, 1 }, kind = "free-slip" }
+sim:plane{ name = "wall", point = { 0, 0 }, normal = { 0, 1 }, kind = "free-slip", friction = p.friction }
 
 local ke0
 sim:on_step{ every = 20, function(s)
@@ -57,6 +61,16 @@ sim:on_step{ every = 20, function(s)
   s:record("ke_fraction", ke / ke0)
   s:record("length", s:max("y") - s:min("y") + dx)
 end }
+
+-- the heat friction makes (its power integrated over time)
+local heat, last_t, last_power = 0.0, 0.0, 0.0
+if p.friction > 0 then
+  sim:on_step{ every = 1, function(s)
+    local power = s:sum("friction_power")
+    heat = heat + 0.5 * (power + last_power) * (s.time - last_t)
+    last_t, last_power = s.time, power
+  end }
+end
 
 sim:run()
 
@@ -77,3 +91,4 @@ sim:report("face_width", face / (nx * dx))
 sim:report("face_width_mm", face * 1e3)
 sim:report("ke_fraction_final", kef[#kef])
 sim:report("max_eps_p", final:max("eps_p"))
+if p.friction > 0 then sim:report("friction_heat_fraction", heat / ke0) end

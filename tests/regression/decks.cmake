@@ -120,6 +120,18 @@ sphlua_deck_check("deck: taylor2d final shape inside the convergence band" "tayl
   T=${ROUT}/taylor2d/summary.json
     "T.ke_fraction_final < 0.01" "0.78 <= T.final_length <= 0.83" "2.4 <= T.face_width <= 2.7")
 
+# P4 with Coulomb friction on the wall (mu = 0.3), at the coarse dx = 0.77 mm
+# (0.7 s a run): friction holds the face back, so it spreads less than on the
+# frictionless wall, and the heat it makes is a visible part of the impact
+# energy. Measured: face/W0 2.31 frictionless, 1.75 with mu = 0.3, friction
+# heat 9 % of the initial kinetic energy.
+sphlua_deck_run("deck: taylor2d coarse, frictionless wall" taylor2d_coarse ${TAYLOR2D} dx=0.00077 snapshots=1)
+sphlua_deck_run("deck: taylor2d coarse, wall friction 0.3" taylor2d_friction ${TAYLOR2D} dx=0.00077 snapshots=1 friction=0.3)
+sphlua_deck_check("deck: taylor2d wall friction narrows the face" "taylor2d_coarse;taylor2d_friction"
+  F0=${ROUT}/taylor2d_coarse/summary.json F=${ROUT}/taylor2d_friction/summary.json
+    "F.face_width < F0.face_width - 0.3" "F.ke_fraction_final < 0.01"
+    "0.03 < F.friction_heat_fraction < 0.3")
+
 # P6 at dx = 2 mm (5 particles through the depth), AV off: the permanent tip
 # deflection within 30 % of the rigid-plastic 16.6 mm (measured 0.72 of it)
 # and following V0^2 from 5 to 10 m/s (measured ratio 4.2). With AV on, in
