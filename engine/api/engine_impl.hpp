@@ -100,8 +100,8 @@ void Engine<D>::build_particles() {
     if (D != 2) throw SceneError("planar", "plane stress is a 2-D option (this scene has dim = " + std::to_string(D) + ")");
     for (const auto& m : scene_.materials)
       if (m.strength.kind == StrengthKind::None)
-        throw SceneError("planar", "material '" + m.name + "': plane stress (sigma_zz = 0) needs a material with strength; "
-                         "a fluid sheet would simply flow at zero pressure");
+        throw SceneError("planar", "plane stress (sigma_zz = 0) needs every material to have strength, and material '" +
+                                       m.name + "' has none (a fluid sheet would simply flow at zero pressure)");
     fs.plane_stress = true;
   }
   for (const auto& pl : scene_.planes) {

@@ -407,6 +407,29 @@ sim:run()
   CHECK_THAT(msg, Contains("art.lua:2: option 'artificial_stress':"));
 }
 
+TEST_CASE("plane stress and the gradient correction are checked", "[options]") {
+  const auto sim = [](const std::string& options) {
+    return failure(run_text("sim.lua", "\nsph.simulation{ " + options + " }\n"));
+  };
+  CHECK_THAT(sim("dim = 3, t_end = 1, planar = 'plane-stress'"),
+             Contains("sim.lua:2: sph.simulation: option 'planar' applies to dim = 2 only"));
+  CHECK_THAT(sim("dim = 2, t_end = 1, planar = 'stress'"),
+             Contains("option 'planar' must be one of 'plane-strain', 'plane-stress', got 'stress'"));
+  CHECK_THAT(sim("dim = 2, t_end = 1, gradient_correction = 'yes'"), Contains("option 'gradient_correction'"));
+  // both need strength: the engine refuses them at the sph.simulation line
+  for (const char* option : {"gradient_correction = true", "planar = 'plane-stress'"}) {
+    const auto msg = failure(run_text("gc.lua", std::string(R"(local al = sph.material{ name = "al", rho0 = 2700, eos = { kind = "linear", K = 70e9 } }
+local sim = sph.simulation{ dim = 2, max_steps = 1,
+  )") + option + R"( }
+sim:body{ name = "b", material = al, shape = sph.rectangle{ min = { 0, 0 }, max = { 0.01, 0.01 } }, dx = 0.001 }
+sim:run()
+)"));
+    INFO(option);
+    CHECK_THAT(msg, Contains("gc.lua:2: option '"));
+    CHECK_THAT(msg, Contains("strength"));
+  }
+}
+
 TEST_CASE("planes are checked and reach the engine", "[geometry]") {
   const std::string head = R"(local al = sph.material{ name = "al", rho0 = 2700, eos = { kind = "linear", K = 70e9 } }
 local sim = sph.simulation{ dim = 2, max_steps = 1 }
@@ -419,6 +442,10 @@ local sim = sph.simulation{ dim = 2, max_steps = 1 }
   CHECK_THAT(plane("sim:plane{ name = 'floor', point = { 0, 0 }, normal = { 0, 1 }, kind = 'sticky' }"),
              Contains("option 'kind' must be one of 'free-slip', 'no-slip', got 'sticky'"));
   CHECK_THAT(plane("sim:plane{ name = 'floor', normal = { 0, 1 } }"), Contains("missing required option 'point'"));
+  CHECK_THAT(plane("sim:plane{ name = 'floor', point = { 0, 0 }, normal = { 0, 1 }, friction = -0.1 }"),
+             Contains("plane.lua:3: sim:plane: option 'friction' must be >= 0"));
+  CHECK_THAT(plane("sim:plane{ name = 'floor', point = { 0, 0 }, normal = { 0, 1 }, kind = 'no-slip', friction = 0.3 }"),
+             Contains("option 'friction' applies to a free-slip wall"));
   const auto ok = run_text("plane_ok.lua", head + R"(
 sim:plane{ name = "floor", point = { 0, 0 }, normal = { 0, 1 }, kind = "no-slip" }
 sim:plane{ name = "left", point = { 0 }, normal = { 1 } }

@@ -58,6 +58,15 @@ sphlua_deck_check("deck: plate period and amplitude" "plate"
   P=${ROUT}/plate/summary.json
     "P.periods_measured >= 1" "abs(P.period_err) < 0.15" "abs(P.amplitude_first_m / 0.1154 - 1) < 0.05")
 
+# The same with the kernel-gradient correction of the velocity gradient: the
+# period error drops from +12.3 % to +3.1 % (and at dx = 2 mm from +8.7 % to
+# +3.6 %, README): the plate's bending lives in its surface fibres, where the
+# plain SPH gradient misses part of the strain rate.
+sphlua_deck_run("deck: plate (coarse) with the gradient correction" plate_gc ${PLATE} dx=0.004 periods=1.2 snapshots=2 gradient_correction=true)
+sphlua_deck_check("deck: plate gradient correction brings the period within 5 %" "plate;plate_gc"
+  P=${ROUT}/plate/summary.json G=${ROUT}/plate_gc/summary.json
+    "G.periods_measured >= 1" "abs(G.period_err) < 0.05" "G.period_err < P.period_err - 0.05")
+
 # P3, coarse (dx = 1 mm): with artificial stress the rings stay whole through
 # the impact and rebound; without it the same check must see them break up.
 set(RINGS ${PROJECT_SOURCE_DIR}/decks/rings.lua)

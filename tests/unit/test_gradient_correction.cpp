@@ -12,6 +12,7 @@
 #include "neighbors/pair_list.hpp"
 #include "physics/continuity_pass.hpp"
 #include "physics/gradient_correction_pass.hpp"
+#include "test_support.hpp"
 
 using namespace sphlua;
 
@@ -118,4 +119,35 @@ TEST_CASE("gradient correction: a nearly singular B keeps the plain gradient", "
   CHECK(correction.fallbacks() == 2);
   CHECK(two.P.L[0] == before);
   CHECK(std::isfinite(two.P.L[0].norm()));
+}
+
+TEST_CASE("gradient correction: momentum stays conserved, the stress changes at the surface", "[gradient-correction]") {
+  // The straining block (free surfaces all round) with and without the
+  // correction: the momentum equation keeps its symmetric form, so total
+  // momentum is conserved to round-off either way; the deviatoric stress of
+  // the surface particles is what the correction changes.
+  auto run = [](bool corrected) {
+    SceneSpec s = test::straining_block(test::steel(1e30, StrengthKind::Elastic), 50);
+    s.gradient_correction = corrected;
+    // no symmetry that would keep the momentum zero by itself
+    for (std::size_t i = 0; i < s.bodies[0].x.size(); ++i) {
+      const double x = s.bodies[0].x[i][0], y = s.bodies[0].x[i][1];
+      s.bodies[0].v[i] = {-100.0 * x + 5000.0 * (y + 0.01) * (y + 0.01), 5000.0 * x * (y + 0.02), 0};
+    }
+    auto sim = Simulation::create(s);
+    const Vec3 p0 = sim->state().momentum();
+    sim->run();
+    const Vec3 p1 = sim->state().momentum();
+    const double scale = 7850 * 0.04 * 0.04 * 2.0;  // M x the typical speed
+    return std::make_pair(std::hypot(p1[0] - p0[0], p1[1] - p0[1]) / scale, sim->state().values("s_xx"));
+  };
+  const auto [dp_plain, sxx_plain] = run(false);
+  const auto [dp_corr, sxx_corr] = run(true);
+  INFO("momentum change / (M v): plain " << dp_plain << ", corrected " << dp_corr);
+  CHECK(dp_plain < 1e-13);
+  CHECK(dp_corr < 1e-13);
+  double most = 0;
+  for (std::size_t i = 0; i < sxx_plain.size(); ++i)
+    most = std::max(most, std::abs(sxx_corr[i] - sxx_plain[i]) / std::abs(sxx_plain[i]));
+  CHECK(most > 0.2);
 }

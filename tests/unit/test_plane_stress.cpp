@@ -111,5 +111,5 @@ TEST_CASE("plane stress: refused outside 2-D and for a material without strength
   SceneSpec s = straining_block(steel(1e6), 1);
   s.planar = Planar::Stress;
   s.materials[0].strength.kind = StrengthKind::None;
-  CHECK_THROWS_WITH(Simulation::create(s), Catch::Contains("needs a material with strength"));
+  CHECK_THROWS_WITH(Simulation::create(s), Catch::Contains("needs every material to have strength"));
 }
