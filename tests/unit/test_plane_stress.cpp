@@ -3,6 +3,7 @@
 // kept through the plastic return.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "api/simulation.hpp"
@@ -23,6 +24,7 @@ constexpr double E = 200e9, nu = 0.3, rho0 = 7850, v0 = 10, L = 0.1, dx = 1e-3;
 // plane stress sqrt(E / (rho (1 - nu^2))).
 struct Plateau {
   double sigma_xx, sigma_zz, thickness;
+  double front;  // where the particle velocity has dropped to v0/2: the wave front
 };
 
 Plateau confined_strip(Planar planar, double t_end) {
@@ -53,7 +55,10 @@ Plateau confined_strip(Planar planar, double t_end) {
   // the plateau: 5 to 30 mm from the wall (the front is beyond 40 mm)
   const auto x = st.values("x"), sxx = st.values("sigma_xx"), szz = st.values("sigma_zz");
   const auto th = planar == Planar::Stress ? st.values("thickness") : std::vector<double>(x.size(), 1.0);
-  Plateau p{0, 0, 0};
+  Plateau p{0, 0, 0, L};
+  const auto vx = st.values("vx");
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (vx[i] < -0.5 * v0) p.front = std::min(p.front, x[i]);
   int n = 0;
   for (std::size_t i = 0; i < x.size(); ++i)
     if (x[i] > 0.005 && x[i] < 0.03) { p.sigma_xx += sxx[i]; p.sigma_zz += szz[i]; p.thickness += th[i]; ++n; }
@@ -70,10 +75,15 @@ TEST_CASE("plane stress: a confined strip carries the plane-stress wave speed, p
   const double t = 0.45 * L / c_strain;
   const Plateau strain = confined_strip(Planar::Strain, t), stress = confined_strip(Planar::Stress, t);
   const double c_meas_strain = -strain.sigma_xx / (rho0 * v0), c_meas_stress = -stress.sigma_xx / (rho0 * v0);
+  INFO("front at " << strain.front << " (c t = " << c_strain * t << "), " << stress.front << " (" << c_stress * t << ")");
   INFO("c from the plateau: plane strain " << c_meas_strain << " (" << c_strain << "), plane stress " << c_meas_stress
                                            << " (" << c_stress << "); sigma_zz " << strain.sigma_zz << ", "
                                            << stress.sigma_zz << "; thickness " << stress.thickness);
-  // 2 %: the two speeds differ by 10.7 %
+  // the wave arrives where each speed puts it, to a lattice spacing (the two
+  // fronts are 4.4 spacings apart)
+  CHECK(std::abs(strain.front - c_strain * t) < dx);
+  CHECK(std::abs(stress.front - c_stress * t) < dx);
+  // and the stress behind it, rho c v0, to 2 % (the two speeds differ by 10.7 %)
   CHECK(c_meas_strain == Approx(c_strain).epsilon(0.02));
   CHECK(c_meas_stress == Approx(c_stress).epsilon(0.02));
   // plane stress: no out-of-plane stress; the sheet thickens under compression
