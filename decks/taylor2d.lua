@@ -24,6 +24,7 @@ local p = sph.params{
   xsph = 0.0,
   friction = 0.0,            -- Coulomb coefficient of the wall; 0 = frictionless
   planar = "plane-strain",   -- | "plane-stress"
+  gradient_correction = false,  -- Randles-Libersky correction of the velocity gradient
   cfl = 0.3,
   t_end = 8e-5,
   snapshots = 20,
@@ -36,6 +37,7 @@ local sim = sph.simulation{
   viscosity = p.av and { alpha = p.alpha, beta = p.beta } or false,
   correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },
   xsph = p.xsph > 0 and { eps = p.xsph } or false,
+  gradient_correction = p.gradient_correction,
   output = { every = p.t_end / p.snapshots },
 }
 
