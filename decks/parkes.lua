@@ -31,6 +31,7 @@ local p = sph.params{
   correction = "shaw-reid", lambda = 1.0, form = "paper",
   switch = "none",
   continuity = "volume",
+  gradient_correction = false,  -- Randles-Libersky correction of the velocity gradient
   cfl = 0.3,
   t_end = 0.03,           -- cap; the deck stops itself at the elastic rebound
   snapshots = 30,
@@ -53,6 +54,7 @@ local sim = sph.simulation{
   correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },
   contact = "continuum",     -- clamp, beam and striker are bonded
   continuity = p.continuity,
+  gradient_correction = p.gradient_correction,
   output = { every = p.t_end / p.snapshots },
 }
 
