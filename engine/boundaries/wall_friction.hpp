@@ -5,11 +5,16 @@
 // artificial stress). Friction adds a tangential force opposing the sliding
 // that is at most mu N_i (slip) and otherwise just what holds the particle
 // (stick):
-//   v*  = v_t + (dt/2) a_t          the tangential velocity the next half kick would give
-//   a_f = - min(mu N_i / m_i, |v*| / (dt/2)) v* / |v*|
+//   v*  = v_t + dt a_t              the tangential velocity the force would give over a step
+//   a_f = - min(mu N_i / m_i, |v*| / dt) v* / |v*|
 // with v_t, a_t the tangential parts of the velocity and of the acceleration
 // from everything else (at t = 0, dt = 0: the sliding direction, or the
-// static force). The total over a face is mu times the load when it slips.
+// static force). The step dt, not dt/2: the leapfrog applies a_f in the
+// half kick that ends this step and the one that starts the next, so
+// stopping v_t within dt brings the next half-step velocity to rest; a cap at
+// dt/2 stops the full-step velocity instead and leaves the half-step one
+// flipping sign every step while stuck. The total over a face is mu times
+// the load when it slips.
 // The wall is at rest and rigid, so the kinetic energy friction removes,
 // -m_i a_f . v_i, is heat of the sliding particle: it is added to its energy
 // rate (total energy stays conserved to the integrator's accuracy) and kept
@@ -57,7 +62,7 @@ class WallFrictionPass final : public Pass<D> {
       const std::size_t pl = static_cast<std::size_t>(plane_of[ghost - n]);
       wall_[pl * n + own] += (sign * P.m[i] * P.m[j]) * ctx.pair_force[k];
     });
-    const Real tau = 0.5 * ctx.dt;
+    const Real tau = ctx.dt;
     for (std::size_t i = 0; i < n; ++i) P.friction_power[i] = 0.0;
     for (std::size_t pl = 0; pl < np; ++pl) {
       const auto& plane = m_->plane(pl);
