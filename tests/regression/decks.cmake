@@ -58,6 +58,15 @@ sphlua_deck_check("deck: plate period and amplitude" "plate"
   P=${ROUT}/plate/summary.json
     "P.periods_measured >= 1" "abs(P.period_err) < 0.15" "abs(P.amplitude_first_m / 0.1154 - 1) < 0.05")
 
+# The same with the kernel-gradient correction of the velocity gradient: the
+# period error drops from +12.3 % to +3.1 % (and at dx = 2 mm from +8.7 % to
+# +3.6 %, README): the plate's bending lives in its surface fibres, where the
+# plain SPH gradient misses part of the strain rate.
+sphlua_deck_run("deck: plate (coarse) with the gradient correction" plate_gc ${PLATE} dx=0.004 periods=1.2 snapshots=2 gradient_correction=true)
+sphlua_deck_check("deck: plate gradient correction brings the period within 5 %" "plate;plate_gc"
+  P=${ROUT}/plate/summary.json G=${ROUT}/plate_gc/summary.json
+    "G.periods_measured >= 1" "abs(G.period_err) < 0.05" "G.period_err < P.period_err - 0.05")
+
 # P3, coarse (dx = 1 mm): with artificial stress the rings stay whole through
 # the impact and rebound; without it the same check must see them break up.
 set(RINGS ${PROJECT_SOURCE_DIR}/decks/rings.lua)
@@ -129,6 +138,18 @@ sphlua_deck_run("deck: taylor2d comes to rest" taylor2d ${TAYLOR2D} snapshots=1)
 sphlua_deck_check("deck: taylor2d final shape inside the convergence band" "taylor2d"
   T=${ROUT}/taylor2d/summary.json
     "T.ke_fraction_final < 0.01" "0.78 <= T.final_length <= 0.83" "2.4 <= T.face_width <= 2.7")
+
+# P4 with Coulomb friction on the wall (mu = 0.3), at the coarse dx = 0.77 mm
+# (0.7 s a run): friction holds the face back, so it spreads less than on the
+# frictionless wall, and the heat it makes is a visible part of the impact
+# energy. Measured: face/W0 2.31 frictionless, 1.75 with mu = 0.3, friction
+# heat 9 % of the initial kinetic energy.
+sphlua_deck_run("deck: taylor2d coarse, frictionless wall" taylor2d_coarse ${TAYLOR2D} dx=0.00077 snapshots=1)
+sphlua_deck_run("deck: taylor2d coarse, wall friction 0.3" taylor2d_friction ${TAYLOR2D} dx=0.00077 snapshots=1 friction=0.3)
+sphlua_deck_check("deck: taylor2d wall friction narrows the face" "taylor2d_coarse;taylor2d_friction"
+  F0=${ROUT}/taylor2d_coarse/summary.json F=${ROUT}/taylor2d_friction/summary.json
+    "F.face_width < F0.face_width - 0.3" "F.ke_fraction_final < 0.01"
+    "0.03 < F.friction_heat_fraction < 0.3")
 
 # P6 at dx = 2 mm (5 particles through the depth), AV off: the permanent tip
 # deflection within 30 % of the rigid-plastic 16.6 mm (measured 0.72 of it)
