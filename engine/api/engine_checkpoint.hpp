@@ -2,9 +2,9 @@
 // engine_impl.hpp). A checkpoint is written between two steps and holds
 // everything the next step reads, so a restored run continues bitwise as the
 // uninterrupted one (same thread count): every allocated particle field,
-// owned and ghost; the pair list built at x^n with its per-pair state (Pi_ij
-// for the work pass, the contact activity); the contact states, body forces
-// and mirror-ghost sources; time, step, dt, dt_first, the snapshot and
+// owned and ghost (v_work: the velocity the work pass's recomputed AV
+// needs); the pair count and the contact activity per pair slot; the
+// contact states, body forces and mirror-ghost sources; time, step, dt, dt_first, the snapshot and
 // checkpoint schedules; the guards' bounds; the recorded series; the
 // snapshot index; and the deck's own values as opaque bytes.
 // Scratch of the passes is not state: every pass rebuilds it before reading.
@@ -179,11 +179,10 @@ void Engine<D>::save_state(CheckpointWriter& w) const {
 
   // The pair list itself is not saved: it was rebuilt this step (see
   // maybe_checkpoint) and a restart rebuilds it from the same positions, in
-  // the same order; what the next step reads per pair is saved.
+  // the same slots; what the next step reads per pair (contact activity) is
+  // saved. No pair forces: the work pass recomputes them (work_pass.hpp).
   w.value<std::int64_t>("pairs.count", static_cast<std::int64_t>(pairs_.size()));
   w.array("active", active_);
-  ckpt::put(w, "pair_force", pair_force_);
-  ckpt::put(w, "pair_force_split", pair_force_split_);
   ckpt::put(w, "body_force", body_force_);
   ckpt::put(w, "body_pair_force", body_pair_force_);
   w.array("contact_closed", contact_closed_);
@@ -316,10 +315,8 @@ void Engine<D>::load_state(const CheckpointReader& r) {
   const auto np = static_cast<std::size_t>(r.value<std::int64_t>("pairs.count"));
   need(pairs_.size() == np, "the pair list rebuilt from the saved positions does not match the checkpoint's");
   active_ = r.array<unsigned char>("active");
-  ckpt::get(r, "pair_force", pair_force_, np);
-  ckpt::get(r, "pair_force_split", pair_force_split_, np);
   const bool contact = nb > 1 && scene_.contact == ContactMode::CompressionOnly;
-  need(active_.size() == np || (!contact && active_.empty()), "contact activity does not match the pair list");
+  need(active_.size() == pairs_.slots() || (!contact && active_.empty()), "contact activity does not match the pair list");
   ckpt::get(r, "body_force", body_force_, static_cast<std::size_t>(nb));
   ckpt::get(r, "body_pair_force", body_pair_force_, static_cast<std::size_t>(nb * nb));
   contact_closed_ = r.array<unsigned char>("contact_closed", nb * nb);

@@ -68,7 +68,7 @@ Engine<D>::Engine(SceneSpec scene) : scene_(std::move(scene)) {
   const int nb = static_cast<int>(scene_.bodies.size());
   body_pair_force_.assign(nb * nb, Vec::Zero());
   contact_closed_.assign(nb * nb, 0);
-  ctx_ = std::make_unique<StepContext<D>>(StepContext<D>{P_, pairs_, active_, body_force_, body_pair_force_, contact_closed_, pair_force_, pair_force_split_, 0.0});
+  ctx_ = std::make_unique<StepContext<D>>(StepContext<D>{P_, pairs_, active_, body_force_, body_pair_force_, contact_closed_, stress_weight_, 0.0});
   ctx_->bodies = nb;
   getters_ = scalar_fields(P_);
   for (const auto& f : scene_.output.fields)
@@ -91,6 +91,7 @@ void Engine<D>::build_particles() {
   fs.artificial_stress = scene_.artificial_stress.enabled;
   fs.xsph = scene_.xsph.enabled;
   fs.av_switch = fs.viscosity && scene_.viscosity.av_switch == AvSwitch::MorrisMonaghan;
+  fs.work_velocity = fs.viscosity && scene_.integrator == IntegratorKind::Leapfrog;
   if (fs.artificial_stress && !fs.strength)
     throw SceneError("artificial_stress", "artificial stress acts on the stress tensor: it needs a material with strength");
   P_.allocate(n, fs);
@@ -137,6 +138,7 @@ void Engine<D>::build_pipeline_with() {
   const bool leapfrog = scene_.integrator == IntegratorKind::Leapfrog;
   using PassPtr = std::unique_ptr<Pass<D>>;
   const ArtificialStressWeight<D> asw{K::W(1.0 / scene_.hdx, 1.0), scene_.artificial_stress.n};
+  const ViscosityParams vp{scene_.viscosity.alpha, scene_.viscosity.beta, scene_.viscosity.eta};
 
   std::shared_ptr<MirrorGhosts<D>> mirror;
   if (!scene_.planes.empty()) {
@@ -153,18 +155,21 @@ void Engine<D>::build_pipeline_with() {
   if (scene_.volume_continuity && !multibody)
     notes_.push_back("continuity = volume with one body: the momentum equation keeps the sigma/rho^2 form");
   if (leapfrog)
-    pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool V>() -> PassPtr {
-      if constexpr (R && !S) return nullptr;
-      else return std::make_unique<WorkPass<D, A, S, R, C, V>>(asw);
-    }, av, strength, art, contact, volume));
+    pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool W, bool V>() -> PassPtr {
+      if constexpr ((R && !S) || (W && !A)) return nullptr;
+      else return std::make_unique<WorkPass<D, A, S, R, C, W, V>>(vp, asw);
+    }, av, strength, art, contact, P_.fields.av_switch, volume));
   if (P_.fields.xsph && leapfrog) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps));
   if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::Rebuild));
   pairs_.skin = scene_.neighbour_skin;
   pipe_.add(std::make_unique<NeighbourPass<D, K>>(scene_.neighbour_skin));
-  if (P_.fields.xsph && !leapfrog) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps, Stage::Pair1));
   pipe_.add(dispatch_bools([&]<bool S, bool C, bool Vol>() -> PassPtr {
     return std::make_unique<ContinuityPass<D, S, C, Vol>>(scene_.hdx);
   }, strength, contact, scene_.volume_continuity));
+  // after the continuity pass, which decides the contact activity of this
+  // evaluation's pairs (XSPH skips inactive pairs; before, it read the last
+  // evaluation's activity, indexed for another pair list)
+  if (P_.fields.xsph && !leapfrog) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps, Stage::Pair1));
 
   // Point passes: one per material, each with its model as a template argument.
   for (std::size_t mi = 0; mi < scene_.materials.size(); ++mi) {
@@ -192,7 +197,6 @@ void Engine<D>::build_pipeline_with() {
     }, make_eos(mat));
   }
 
-  const ViscosityParams vp{scene_.viscosity.alpha, scene_.viscosity.beta, scene_.viscosity.eta};
   if (art) pipe_.add(std::make_unique<ArtificialStressPass<D>>(scene_.artificial_stress.eps));
   if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::State));
   const bool sw = P_.fields.av_switch;

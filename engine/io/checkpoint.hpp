@@ -22,7 +22,9 @@
 
 namespace sphlua {
 
-inline constexpr std::uint32_t kCheckpointFormat = 1;
+// 2: no per-pair forces (the work pass recomputes them), v_work per particle,
+// contact activity per pair slot.
+inline constexpr std::uint32_t kCheckpointFormat = 2;
 
 // What refused a checkpoint: Mismatch = a valid checkpoint of another deck,
 // parameter set, version or scene; Corrupt = not a readable checkpoint.

@@ -1,13 +1,19 @@
-// The symmetric pair list (i < j) of a force evaluation, with the kernel
-// value and gradient factor stored per pair so that every pair pass reads
-// them instead of recomputing, built from a Verlet list with a skin and laid
-// out for threads without atomics.
+// The symmetric pair list (i < j) of a force evaluation, stored compactly:
+// one 32-bit neighbour index per pair and nothing else. The distance, W and
+// grad W of a pair are recomputed by every pass that visits it (pair()):
+// a few dozen flops against the 48 bytes per pair that storing them cost
+// in memory and in memory traffic (5.8 kB per particle on the 3-D bar; see
+// README, Performance).
 //
 // Verlet list: the candidates of particle i are the j within
 // (1 + skin) support h_ij, found with the cell grid; they serve until some
 // particle has moved more than skin/2 support h_min since, so every pair
-// within the support is still among them. Each step only the distances, W
-// and grad W of the candidates are recomputed (update()).
+// within the support is still among them. Each step (update()) the
+// candidates within the support are copied, in candidate order, into the
+// pair slots of particle i: the "near" ones forwards from the start of i's
+// slot range, the "far" ones backwards from its end (then put back in
+// candidate order). A pair's index k (for per-pair data: contact activity)
+// is its slot; slots() bounds k, size() counts the pairs.
 //
 // Threads: the owned particles are cut into index blocks of B particles.
 // The "near" pairs of block b have i in b and j in b or b + 1 (same body,
@@ -20,14 +26,24 @@
 // of the pairs far. The order of every sum depends on the positions only,
 // not on the thread count: results are bitwise equal for any thread count.
 //
-// Pair index k (for per-pair data: contact activity, Pi_ij) runs over the
-// near pairs of blocks 0, 1, ... and then the far pairs of blocks 0, 1, ...
+// Candidates and slots live in chunks of 512 particles, filled in parallel
+// and never concatenated (a concatenation would hold both copies at once,
+// the peak the memory target counts).
+//
+// The positions and smoothing lengths given to update() are read again by
+// pair(): they must not change between the update and the pair passes that
+// follow it (true of both integrators: positions move only before a
+// neighbour update, and the leapfrog's work pass reads the pairs before the
+// drift).
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "core/types.hpp"
+#include "kernels/cubic_spline.hpp"
+#include "kernels/wendland_c2.hpp"
 #include "neighbors/cell_grid.hpp"
 
 namespace sphlua {
@@ -45,11 +61,7 @@ template <int D>
 class PairList {
  public:
   using Vec = typename Dim<D>::Vec;
-
-  struct Block {
-    std::vector<Pair<D>> near, far;
-    std::size_t near_offset = 0, far_offset = 0;
-  };
+  static constexpr std::size_t kChunk = 512;
 
   // Candidate reach beyond the support, as a fraction of it; 0: the list is
   // rebuilt every step and holds exactly the pairs.
@@ -57,38 +69,68 @@ class PairList {
   // Set: the next update rebuilds the candidates whatever the displacement.
   // A checkpoint is written right after such a rebuild, so that a restarted
   // run, which rebuilds from the same positions, has the same pairs in the
-  // same order (engine_checkpoint.hpp).
+  // same slots (engine_checkpoint.hpp).
   bool force_rebuild = false;
 
   std::size_t size() const { return total_; }
+  std::size_t slots() const { return slots_; }
   std::size_t blocks() const { return nblocks_; }
-  const Block& block(std::size_t b) const { return blocks_[b]; }
   std::size_t block_size() const { return block_size_; }
+  std::size_t owned() const { return owned_built_; }
   long rebuilds() const { return rebuilds_; }
-  std::size_t candidates() const { return cand_j_.size(); }
-  std::size_t far_pairs() const { return total_ - far_start_; }
+  std::size_t candidates() const { return slots_; }
+  std::size_t far_pairs() const { return far_; }
+  bool wendland() const { return wendland_; }
 
-  // f(k, pair) over every pair, serially, in pair-index order.
+  // The pair (i, j) of slot k, its geometry from the positions of the last update.
+  template <class Kernel>
+  Pair<D> pair(int i, int j) const {
+    const Vec xij = (*x_)[i] - (*x_)[j];
+    const Real r = std::sqrt(xij.squaredNorm());
+    const Real hij = 0.5 * ((*h_)[i] + (*h_)[j]);
+    const Real F = r > 0 ? Kernel::dWdr(r, hij) / r : 0.0;
+    return {i, j, Kernel::W(r, hij), F, xij};
+  }
+
+  // f(k, pair) over i's near pairs, then over its far pairs.
+  template <class Kernel, class F>
+  void visit_near(std::size_t i, F&& f) const {
+    const Slots& s = slot_[i];
+    const int* pj = pj_[i / kChunk].data();
+    const std::size_t base = base_[i / kChunk];
+    for (int c = s.begin; c < s.near_end; ++c) f(base + c, pair<Kernel>(static_cast<int>(i), pj[c]));
+  }
+  template <class Kernel, class F>
+  void visit_far(std::size_t i, F&& f) const {
+    const Slots& s = slot_[i];
+    const int* pj = pj_[i / kChunk].data();
+    const std::size_t base = base_[i / kChunk];
+    for (int c = s.far_begin; c < s.end; ++c) f(base + c, pair<Kernel>(static_cast<int>(i), pj[c]));
+  }
+
+  // g(Kernel{}) with the kernel of the last update, a compile-time type.
+  template <class G>
+  decltype(auto) with_kernel(G&& g) const {
+    if (wendland_) return g(WendlandC2<D>{});
+    return g(CubicSpline<D>{});
+  }
+
+  // f(k, pair) over every pair, serially: the near pairs by i, then the far ones by i.
   template <class F>
   void for_each(F&& f) const {
-    for (std::size_t b = 0; b < nblocks_; ++b) {
-      std::size_t k = blocks_[b].near_offset;
-      for (const auto& pr : blocks_[b].near) f(k++, pr);
-    }
-    for (std::size_t b = 0; b < nblocks_; ++b) {
-      std::size_t k = blocks_[b].far_offset;
-      for (const auto& pr : blocks_[b].far) f(k++, pr);
-    }
+    with_kernel([&]<class K>(K) {
+      for (std::size_t i = 0; i < owned_built_; ++i) visit_near<K>(i, f);
+      for (std::size_t i = 0; i < owned_built_; ++i) visit_far<K>(i, f);
+    });
   }
   // f(k, pair) over the far pairs only: every pair between two bodies is one.
   template <class F>
   void for_each_far(F&& f) const {
-    for (std::size_t b = 0; b < nblocks_; ++b) {
-      std::size_t k = blocks_[b].far_offset;
-      for (const auto& pr : blocks_[b].far) f(k++, pr);
-    }
+    with_kernel([&]<class K>(K) {
+      for (std::size_t i = 0; i < owned_built_; ++i) visit_far<K>(i, f);
+    });
   }
-  // Every pair, in pair-index order (tests, diagnostics).
+  // Every pair, in the order of for_each (tests, diagnostics).
   std::vector<Pair<D>> all() const {
     std::vector<Pair<D>> out;
     out.reserve(total_);
@@ -119,12 +161,17 @@ class PairList {
   }
 
   // The pairs at positions x: the candidates are rebuilt when due (or when
-  // `force`), then W and grad W are evaluated for those within the support.
+  // `force`), then those within the support fill the pair slots.
   // `body` (may be null: one body) keeps pairs between bodies far, so that
   // per-body sums in the pair loops stay serial.
   template <class Kernel>
   void update(const std::vector<Vec>& x, const std::vector<Real>& h, const std::vector<int>* body, std::size_t owned,
               bool force = false) {
+    static_assert(std::is_same_v<Kernel, CubicSpline<D>> || std::is_same_v<Kernel, WendlandC2<D>>,
+                  "PairList::with_kernel knows the cubic spline and Wendland C2 only");
+    wendland_ = std::is_same_v<Kernel, WendlandC2<D>>;
+    x_ = &x;
+    h_ = &h;
     if (force || force_rebuild || rebuild_due(x, owned)) {
       rebuild<Kernel>(x, h, body, owned);
       force_rebuild = false;
@@ -133,6 +180,12 @@ class PairList {
   }
 
  private:
+  // Chunk-local slot ranges of one particle: near pairs in [begin, near_end),
+  // far pairs in [far_begin, end); [begin, end) are its candidates.
+  struct Slots {
+    int begin = 0, near_end = 0, far_begin = 0, end = 0;
+  };
+
   template <class Kernel>
   void rebuild(const std::vector<Vec>& x, const std::vector<Real>& h, const std::vector<int>* body, std::size_t owned) {
     ++rebuilds_;
@@ -141,108 +194,107 @@ class PairList {
     owned_built_ = owned;
     support_ = Kernel::support;
     x0_.assign(x.begin(), x.begin() + static_cast<long>(owned));
-    cand_off_.assign(owned + 1, 0);
-    cand_j_.clear();
-    if (n == 0) { nblocks_ = 0; return; }
+    slot_.assign(owned, Slots{});
+    const std::size_t nchunks = (owned + kChunk - 1) / kChunk;
+    cj_.resize(nchunks);
+    pj_.resize(nchunks);
+    base_.assign(nchunks + 1, 0);
+    slots_ = 0;
+    if (n == 0 || owned == 0) { nblocks_ = 0; return; }
     const Real hmax = *std::max_element(h.begin(), h.end());
     hmin_ = *std::min_element(h.begin(), h.end());
     const Real grow = 1.0 + skin;
     grid_.bin(x, Kernel::support * grow * hmax);
 
-    // candidates in chunks of particles, in parallel, then concatenated
-    const std::size_t chunk = 512;
-    const std::size_t nchunks = (owned + chunk - 1) / chunk;
-    if (chunk_j_.size() < nchunks) chunk_j_.resize(nchunks);
+    // candidates in chunks of particles, in parallel
     const long nc = static_cast<long>(nchunks);
 #pragma omp parallel for schedule(dynamic, 1)
     for (long c = 0; c < nc; ++c) {
-      auto& out = chunk_j_[c];
+      auto& out = cj_[c];
       out.clear();
-      const std::size_t i1 = std::min(owned, (c + 1) * chunk);
-      for (std::size_t i = c * chunk; i < i1; ++i) {
+      const std::size_t i1 = std::min(owned, (c + 1) * kChunk);
+      for (std::size_t i = c * kChunk; i < i1; ++i) {
         const int ii = static_cast<int>(i);
+        slot_[i].begin = static_cast<int>(out.size());
         grid_.visit(x[i], [&](int j) {
           if (j <= ii) return;
           const Real reach = Kernel::support * grow * 0.5 * (h[i] + h[j]);
           if ((x[i] - x[j]).squaredNorm() < reach * reach) out.push_back(j);
         });
-        cand_off_[i + 1] = static_cast<int>(out.size());  // chunk-local for now
+        slot_[i].end = static_cast<int>(out.size());
       }
+      pj_[c].resize(out.size());
     }
-    std::size_t total = 0;
-    for (std::size_t c = 0; c < nchunks; ++c) total += chunk_j_[c].size();
-    cand_j_.resize(total);
-    std::size_t base = 0;
-    for (std::size_t c = 0; c < nchunks; ++c) {
-      std::copy(chunk_j_[c].begin(), chunk_j_[c].end(), cand_j_.begin() + static_cast<long>(base));
-      const std::size_t i1 = std::min(owned, (c + 1) * chunk);
-      for (std::size_t i = c * chunk; i < i1; ++i) cand_off_[i + 1] += static_cast<int>(base);
-      base += chunk_j_[c].size();
-    }
+    for (std::size_t c = 0; c < nchunks; ++c) base_[c + 1] = base_[c] + cj_[c].size();
+    slots_ = base_[nchunks];
 
     // block size: the 99th percentile of how far (in index) a particle's
     // same-body candidates reach
-    reach_.assign(owned, 0);
-    for (std::size_t i = 0; i < owned; ++i)
-      for (int c = cand_off_[i]; c < cand_off_[i + 1]; ++c) {
-        const int j = cand_j_[c];
+    std::vector<int> reach(owned, 0);
+    for (std::size_t i = 0; i < owned; ++i) {
+      const int* cj = cj_[i / kChunk].data();
+      for (int c = slot_[i].begin; c < slot_[i].end; ++c) {
+        const int j = cj[c];
         if (static_cast<std::size_t>(j) < owned && (!body || (*body)[i] == (*body)[j]))
-          reach_[i] = std::max(reach_[i], j - static_cast<int>(i));
+          reach[i] = std::max(reach[i], j - static_cast<int>(i));
       }
-    std::size_t bs = 64;
-    if (owned > 0) {
-      const std::size_t q = std::min(owned - 1, static_cast<std::size_t>(0.99 * static_cast<double>(owned)));
-      std::nth_element(reach_.begin(), reach_.begin() + static_cast<long>(q), reach_.end());
-      bs = std::max<std::size_t>(bs, static_cast<std::size_t>(reach_[q]) + 1);
     }
+    std::size_t bs = 64;
+    const std::size_t q = std::min(owned - 1, static_cast<std::size_t>(0.99 * static_cast<double>(owned)));
+    std::nth_element(reach.begin(), reach.begin() + static_cast<long>(q), reach.end());
+    bs = std::max<std::size_t>(bs, static_cast<std::size_t>(reach[q]) + 1);
     block_size_ = bs;
     nblocks_ = std::max<std::size_t>(1, (owned + bs - 1) / bs);
-    if (blocks_.size() < nblocks_) blocks_.resize(nblocks_);
   }
 
   template <class Kernel>
   void emit(const std::vector<Vec>& x, const std::vector<Real>& h, const std::vector<int>* body, std::size_t owned) {
     const std::size_t bs = block_size_;
-    const long nb = static_cast<long>(nblocks_);
-#pragma omp parallel for schedule(dynamic, 1)
-    for (long b = 0; b < nb; ++b) {
-      Block& blk = blocks_[b];
-      blk.near.clear();
-      blk.far.clear();
-      const std::size_t i0 = b * bs, i1 = std::min(owned, (b + 1) * bs);
-      const std::size_t near_end = std::min(owned, (b + 2) * bs);  // j below this: block b or b + 1
-      for (std::size_t i = i0; i < i1; ++i) {
+    const long nc = static_cast<long>(cj_.size());
+    std::size_t total = 0, far = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : total, far)
+    for (long c = 0; c < nc; ++c) {
+      const int* cj = cj_[c].data();
+      int* pj = pj_[c].data();
+      const std::size_t i1 = std::min(owned, (c + 1) * kChunk);
+      for (std::size_t i = c * kChunk; i < i1; ++i) {
         const Vec xi = x[i];
         const Real hi = h[i];
-        for (int c = cand_off_[i]; c < cand_off_[i + 1]; ++c) {
-          const int j = cand_j_[c];
-          const Vec xij = xi - x[j];
-          const Real r2 = xij.squaredNorm();
-          const Real hij = 0.5 * (hi + h[j]);
-          const Real reach = Kernel::support * hij;
+        // j below this: block b or b + 1
+        const std::size_t near_end = std::min(owned, (i / bs + 2) * bs);
+        Slots& s = slot_[i];
+        int front = s.begin, back = s.end;
+        for (int k = s.begin; k < s.end; ++k) {
+          const int j = cj[k];
+          const Real r2 = (xi - x[j]).squaredNorm();
+          const Real reach = Kernel::support * (0.5 * (hi + h[j]));
           if (r2 >= reach * reach) continue;
-          const Real r = std::sqrt(r2);
-          const Real F = r > 0 ? Kernel::dWdr(r, hij) / r : 0.0;
           const bool near = static_cast<std::size_t>(j) < near_end && (!body || (*body)[i] == (*body)[j]);
-          (near ? blk.near : blk.far).push_back({static_cast<int>(i), j, Kernel::W(r, hij), F, xij});
+          if (near) pj[front++] = j;
+          else pj[--back] = j;
         }
+        s.near_end = front;
+        s.far_begin = back;
+        std::reverse(pj + back, pj + s.end);  // far pairs in candidate order too
+        total += static_cast<std::size_t>(front - s.begin + s.end - back);
+        far += static_cast<std::size_t>(s.end - back);
       }
     }
-    std::size_t k = 0;
-    for (std::size_t b = 0; b < nblocks_; ++b) { blocks_[b].near_offset = k; k += blocks_[b].near.size(); }
-    far_start_ = k;
-    for (std::size_t b = 0; b < nblocks_; ++b) { blocks_[b].far_offset = k; k += blocks_[b].far.size(); }
-    total_ = k;
+    total_ = total;
+    far_ = far;
   }
 
   CellGrid<D> grid_;
-  std::vector<Block> blocks_;
-  std::size_t nblocks_ = 0, block_size_ = 64, total_ = 0, far_start_ = 0;
-  std::vector<int> cand_off_, cand_j_, reach_;
-  std::vector<std::vector<int>> chunk_j_;
+  std::size_t nblocks_ = 0, block_size_ = 64, total_ = 0, far_ = 0, slots_ = 0;
+  std::vector<Slots> slot_;
+  std::vector<std::vector<int>> cj_, pj_;  // per chunk: candidates, pair slots (same size)
+  std::vector<std::size_t> base_;          // per chunk: its first slot
   std::vector<Vec> x0_;
+  const std::vector<Vec>* x_ = nullptr;
+  const std::vector<Real>* h_ = nullptr;
   std::size_t n_built_ = static_cast<std::size_t>(-1), owned_built_ = 0;
   Real hmin_ = 0, support_ = 2;
+  bool wendland_ = false;
   long rebuilds_ = 0;
 };
 

@@ -3,7 +3,10 @@
 // parallel, then those of the odd blocks, then the far pairs serially (see
 // neighbors/pair_list.hpp): no two threads ever write the same particle, and
 // every particle's sum is taken in the same order for any thread count.
+// The pair geometry (x_ij, W, grad W) is recomputed per visit, with the
+// kernel of the list's last update as a compile-time type.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 
 #include "neighbors/pair_list.hpp"
@@ -13,20 +16,18 @@ namespace sphlua {
 // f(k, pair) for every pair; f may add to both pair.i and pair.j.
 template <int D, class F>
 void for_each_pair(const PairList<D>& pl, F&& f) {
-  const long nb = static_cast<long>(pl.blocks());
-  for (long phase = 0; phase < 2; ++phase) {
+  pl.with_kernel([&]<class K>(K) {
+    const long nb = static_cast<long>(pl.blocks());
+    const std::size_t bs = pl.block_size(), owned = pl.owned();
+    for (long phase = 0; phase < 2; ++phase) {
 #pragma omp parallel for schedule(dynamic, 1) if (nb > 2)
-    for (long b = phase; b < nb; b += 2) {
-      const auto& blk = pl.block(b);
-      std::size_t k = blk.near_offset;
-      for (const auto& pr : blk.near) f(k++, pr);
+      for (long b = phase; b < nb; b += 2) {
+        const std::size_t i1 = std::min(owned, (b + 1) * bs);
+        for (std::size_t i = b * bs; i < i1; ++i) pl.template visit_near<K>(i, f);
+      }
     }
-  }
-  for (long b = 0; b < nb; ++b) {
-    const auto& blk = pl.block(b);
-    std::size_t k = blk.far_offset;
-    for (const auto& pr : blk.far) f(k++, pr);
-  }
+    for (std::size_t i = 0; i < owned; ++i) pl.template visit_far<K>(i, f);
+  });
 }
 
 // f(i) for i in [0, n), statically split: for loops whose iterations are independent.

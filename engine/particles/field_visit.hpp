@@ -24,6 +24,7 @@ void visit_fields(P& p, F&& f) {
   if (p.fields.artificial_stress) f("R", p.R);
   if (p.fields.xsph) f("v_xsph", p.v_xsph);
   if (p.fields.av_switch) f("alpha_av", p.alpha_av);
+  if (p.fields.work_velocity) f("v_work", p.v_work);
 }
 
 template <class P, class F>

@@ -17,6 +17,7 @@ struct FieldSet {
   bool artificial_stress = false;  // R
   bool xsph = false;        // v_xsph
   bool av_switch = false;   // alpha_av
+  bool work_velocity = false;  // v_work: leapfrog with AV (the work pass recomputes the old AV)
 };
 
 template <int D>
@@ -43,6 +44,7 @@ struct Particles {
   std::vector<Real> de_av;
   std::vector<Real> mu_max;        // max_j |mu_ij|, for the AV time-step limit
   std::vector<Real> alpha_av;      // per-particle AV alpha (Morris-Monaghan switch)
+  std::vector<Vec> v_work;         // the velocity the last momentum pass saw (leapfrog + AV: work_pass.hpp)
   // correction
   std::vector<Vec> a_av_smooth;
   std::vector<Real> de_av_smooth;
@@ -66,6 +68,7 @@ struct Particles {
     if (fields.artificial_stress) R.resize(n, Mat::Zero());
     if (fields.xsph) v_xsph.resize(n, Vec::Zero());
     if (fields.av_switch) alpha_av.resize(n, 0.0);
+    if (fields.work_velocity) v_work.resize(n, Vec::Zero());
   }
 
  public:
@@ -98,6 +101,7 @@ struct Particles {
     if (fields.artificial_stress) out.push_back("R");
     if (fields.xsph) out.push_back("v_xsph");
     if (fields.av_switch) out.push_back("alpha_av");
+    if (fields.work_velocity) out.push_back("v_work");
     return out;
   }
 };

@@ -99,7 +99,7 @@ class ContinuityPass final : public Pass<D> {
       const Real touch = (1.0 + 1e-6) * 0.5 * (P.h[pr.i] + P.h[pr.j]) / hdx_;
       if (pr.xij.squaredNorm() <= touch * touch) ctx.contact_closed[a * nb + b] = ctx.contact_closed[b * nb + a] = 1;
     });
-    ctx.active.resize(ctx.pairs.size());
+    ctx.active.assign(ctx.pairs.slots(), 0);  // indexed by pair slot; the slots of no pair stay 0
     for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
       const int a = P.body[pr.i], b = P.body[pr.j];
       ctx.active[k] = a == b || ctx.contact_closed[a * nb + b];

@@ -21,10 +21,11 @@
 //   de_av_i  = 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij
 // a = pressure/stress part + a_av; de_new includes the AV work. With several bodies, the force
 // that each body receives from the others is summed too (contact diagnostics).
-// The pair force f_ij (per unit masses: m_i a_i gets m_i m_j f_ij) is kept per
-// pair for the work pass of the next step.
+// The pair force is not kept: the work pass of the next step recomputes it
+// (pair_force() below), from the state this pass saw and, for the AV, the
+// velocity it saw (v_work).
 // Reads: x, v, m, rho, p, c, h, (S), body, (active). Writes: a, de_new, de,
-// pair_force, pair_force_split, (a_av, de_av, mu_max), body_force.
+// stress_weight (scratch), (a_av, de_av, mu_max, v_work), body_force.
 #pragma once
 #include <cmath>
 
@@ -53,6 +54,62 @@ struct ArtificialStressWeight {
   }
 };
 
+// The force of one pair per unit masses (m_i a_i gets m_i m_j f), in its
+// parts: each particle's own stress fi, fj; the part whose work is split half
+// and half (artificial stress, AV); and, when the pair is approaching, the AV
+// Pi_ij and mu_ij. `v` is the velocity the AV sees. One function for the
+// momentum pass and the leapfrog's work pass (work_pass.hpp), which
+// recomputes the old forces from the old state instead of storing them per
+// pair: the same operations on the same values, so bitwise the same force.
+template <int D>
+struct PairForce {
+  typename Dim<D>::Vec fi, fj, f, fshared;
+  Real Pi = 0, mu = 0;
+  bool viscous = false;
+};
+
+template <int D, bool AV, bool ArtStress, bool Switch, bool Volume>
+inline PairForce<D> pair_force(const Particles<D>& P, const std::vector<typename Dim<D>::Mat>& sr2,
+                               const std::vector<typename Dim<D>::Vec>& v, const Pair<D>& pr,
+                               const typename Dim<D>::Vec& g, const ViscosityParams& av,
+                               const ArtificialStressWeight<D>& asw, Real eta2) {
+  using Vec = typename Dim<D>::Vec;
+  const int i = pr.i, j = pr.j;
+  PairForce<D> out;
+  const Real scale = pair_stress_scale<D, Volume>(P, i, j);
+  out.fi = scale * (sr2[i] * g);  // each particle's own stress
+  out.fj = scale * (sr2[j] * g);
+  out.f = out.fi + out.fj;  // per unit neighbour mass
+  out.fshared = Vec::Zero();
+  if constexpr (ArtStress) {
+    out.fshared = (asw(pr.W, 0.5 * (P.h[i] + P.h[j])) * (P.R[i] + P.R[j])) * g;
+    out.f += out.fshared;
+  }
+  if constexpr (AV) {
+    const Vec vij = v[i] - v[j];
+    const Real vx = vij.dot(pr.xij);
+    if (vx < 0) {
+      const Real hij = 0.5 * (P.h[i] + P.h[j]);
+      const Real mu = hij * vx / (pr.xij.squaredNorm() + eta2 * hij * hij);
+      const Real cbar = 0.5 * (P.c[i] + P.c[j]);
+      const Real rhobar = 0.5 * (P.rho[i] + P.rho[j]);
+      Real alpha = av.alpha, beta = av.beta;
+      if constexpr (Switch) {
+        alpha = 0.5 * (P.alpha_av[i] + P.alpha_av[j]);
+        beta = av.beta * alpha / av.alpha;
+      }
+      const Real Pi = (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+      const Vec fa = -Pi * g;
+      out.f += fa;
+      out.fshared += fa;
+      out.Pi = Pi;
+      out.mu = mu;
+      out.viscous = true;
+    }
+  }
+  return out;
+}
+
 template <int D, bool AV, bool Strength, bool ArtStress, bool Contact, bool MultiBody, bool Switch = false,
           bool Volume = false>
 class MomentumPass final : public Pass<D> {
@@ -75,70 +132,53 @@ class MomentumPass final : public Pass<D> {
     using Vec = typename Dim<D>::Vec;
     auto& P = ctx.P;
     const std::size_t n = P.size();
-    sr2_.resize(n);
+    auto& sr2 = ctx.stress_weight;
+    sr2.resize(n);
+    // the velocity this pass sees, for the work pass's AV on the next step
+    const bool keep_v = AV && !P.v_work.empty();
     for_each_particle(n, [&](std::size_t i) {
       P.a[i].setZero();
       P.de_new[i] = 0.0;
       P.de[i] = 0.0;
-      sr2_[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
-      if constexpr (AV) { P.a_av[i].setZero(); P.de_av[i] = 0.0; P.mu_max[i] = 0.0; }
+      sr2[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
+      if constexpr (AV) {
+        P.a_av[i].setZero(); P.de_av[i] = 0.0; P.mu_max[i] = 0.0;
+        if (keep_v) P.v_work[i] = P.v[i];
+      }
     });
     if constexpr (MultiBody) {
       for (auto& f : ctx.body_force) f.setZero();
       for (auto& f : ctx.body_pair_force) f.setZero();
     }
     const Real eta2 = av_.eta * av_.eta;
-    ctx.pair_force.resize(ctx.pairs.size());
-    ctx.pair_force_split.resize(ctx.pairs.size());
 
     // Pairs between bodies are far pairs (pair_list.hpp), run serially: the
     // per-body force sums below need no lock.
     for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
-      if constexpr (Contact) if (!ctx.active[k]) { ctx.pair_force[k].setZero(); ctx.pair_force_split[k].setZero(); return; }
+      if constexpr (Contact) if (!ctx.active[k]) return;
       const int i = pr.i, j = pr.j;
       const Vec g = pr.F * pr.xij;
       const Vec vij = P.v[i] - P.v[j];
       const Real vdw = vij.dot(g);
-      const Real scale = pair_stress_scale<D, Volume>(P, i, j);
-      const Vec fi = scale * (sr2_[i] * g), fj = scale * (sr2_[j] * g);  // each particle's own stress
-      Vec f = fi + fj;  // per unit neighbour mass
-      Vec fshared = Vec::Zero();  // the terms whose work is split half and half
-      if constexpr (ArtStress) {
-        fshared = (asw_(pr.W, 0.5 * (P.h[i] + P.h[j])) * (P.R[i] + P.R[j])) * g;
-        f += fshared;
-      }
+      const PairForce<D> pf = pair_force<D, AV, ArtStress, Switch, Volume>(P, sr2, P.v, pr, g, av_, asw_, eta2);
       if constexpr (AV) {
-        const Real vx = vij.dot(pr.xij);
-        if (vx < 0) {
-          const Real hij = 0.5 * (P.h[i] + P.h[j]);
-          const Real mu = hij * vx / (pr.xij.squaredNorm() + eta2 * hij * hij);
-          const Real cbar = 0.5 * (P.c[i] + P.c[j]);
-          const Real rhobar = 0.5 * (P.rho[i] + P.rho[j]);
-          Real alpha = av_.alpha, beta = av_.beta;
-          if constexpr (Switch) {
-            alpha = 0.5 * (P.alpha_av[i] + P.alpha_av[j]);
-            beta = av_.beta * alpha / av_.alpha;
-          }
-          const Real Pi = (-alpha * cbar * mu + beta * mu * mu) / rhobar;
-          const Vec fa = -Pi * g;
+        if (pf.viscous) {
+          const Vec fa = -pf.Pi * g;
           P.a_av[i] += P.m[j] * fa;
           P.a_av[j] -= P.m[i] * fa;
-          const Real ea = 0.5 * Pi * vdw;
+          const Real ea = 0.5 * pf.Pi * vdw;
           P.de_av[i] += P.m[j] * ea;
           P.de_av[j] += P.m[i] * ea;
-          P.mu_max[i] = std::max(P.mu_max[i], -mu);
-          P.mu_max[j] = std::max(P.mu_max[j], -mu);
-          f += fa;
-          fshared += fa;
+          P.mu_max[i] = std::max(P.mu_max[i], -pf.mu);
+          P.mu_max[j] = std::max(P.mu_max[j], -pf.mu);
         }
       }
-      ctx.pair_force[k] = f;
-      ctx.pair_force_split[k] = fi - fj;
+      const Vec& f = pf.f;
       P.a[i] += P.m[j] * f;
       P.a[j] -= P.m[i] * f;
-      const Real pw = -0.5 * vij.dot(fshared);
-      P.de_new[i] += P.m[j] * (pw - vij.dot(fi));
-      P.de_new[j] += P.m[i] * (pw - vij.dot(fj));
+      const Real pw = -0.5 * vij.dot(pf.fshared);
+      P.de_new[i] += P.m[j] * (pw - vij.dot(pf.fi));
+      P.de_new[j] += P.m[i] * (pw - vij.dot(pf.fj));
       if constexpr (MultiBody) {
         if (P.body[i] != P.body[j]) {
           const Vec fij = P.m[i] * P.m[j] * f;
@@ -155,7 +195,6 @@ class MomentumPass final : public Pass<D> {
  private:
   ViscosityParams av_;
   ArtificialStressWeight<D> asw_;
-  std::vector<typename Dim<D>::Mat> sr2_;
 };
 
 }  // namespace sphlua

@@ -37,8 +37,9 @@ struct StepContext {
   std::vector<Vec>& body_force;        // force on each body from the other bodies
   std::vector<Vec>& body_pair_force;   // [a * bodies + b]: force on body a from body b
   std::vector<unsigned char>& contact_closed;  // [a * bodies + b]: compression-only contact state
-  std::vector<Vec>& pair_force;        // per pair: the last momentum pass's force per unit masses (work pass)
-  std::vector<Vec>& pair_force_split;  // per pair: its own-stress parts' difference f_i - f_j (work pass)
+  // Scratch, per particle: sigma/rho^2 (or sigma, volume form), filled by
+  // each pass that reads it (work, momentum); one buffer for both.
+  std::vector<typename Dim<D>::Mat>& stress_weight;
   Real dt = 0.0;                       // for point passes that integrate (constitutive)
   int bodies = 1;
   // When set, the constitutive passes integrate from these start-of-step
