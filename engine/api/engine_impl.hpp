@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -494,19 +495,26 @@ template <int D>
 void Engine<D>::write_snapshot() {
   if (!writer_) return;
   const auto t0 = Clock::now();
-  std::vector<FieldData> out;
+  // One field at a time (SnapshotWriter's fill): each is copied out of the
+  // particle arrays only while it is written.
+  std::vector<SnapshotWriter::FieldSpec> specs;
+  std::vector<std::function<void(std::vector<double>&)>> fills;
   auto vec = [&](const std::string& name, const std::vector<Vec>& v) {
-    FieldData f{name, D, {}};
-    f.data.reserve(P_.owned * D);
-    for (std::size_t i = 0; i < P_.owned; ++i) for (int d = 0; d < D; ++d) f.data.push_back(v[i][d]);
-    out.push_back(std::move(f));
+    specs.push_back({name, D});
+    fills.push_back([&v, this](std::vector<double>& out) {
+      out.clear();
+      out.reserve(P_.owned * D);
+      for (std::size_t i = 0; i < P_.owned; ++i) for (int d = 0; d < D; ++d) out.push_back(v[i][d]);
+    });
   };
   auto scal = [&](const std::string& name) {
-    FieldData f{name, 1, {}};
-    const auto& g = getter(name);
-    f.data.reserve(P_.owned);
-    for (std::size_t i = 0; i < P_.owned; ++i) f.data.push_back(g(i));
-    out.push_back(std::move(f));
+    specs.push_back({name, 1});
+    const ScalarGetter* g = &getter(name);
+    fills.push_back([g, this](std::vector<double>& out) {
+      out.clear();
+      out.reserve(P_.owned);
+      for (std::size_t i = 0; i < P_.owned; ++i) out.push_back((*g)(i));
+    });
   };
   std::vector<std::string> want = scene_.output.fields;
   if (want.empty()) {
@@ -521,15 +529,20 @@ void Engine<D>::write_snapshot() {
     else if (w == "a") vec("a", P_.a);
     else if (w == "a_av" && P_.fields.viscosity) vec("a_av", P_.a_av);
     else if (w == "S" && P_.fields.strength) {
-      FieldData f{"S", 9, {}};
-      f.data.reserve(P_.owned * 9);
-      for (std::size_t i = 0; i < P_.owned; ++i)
-        for (int a = 0; a < 3; ++a) for (int b = 0; b < 3; ++b) f.data.push_back(P_.S[i](a, b));
-      out.push_back(std::move(f));
+      specs.push_back({"S", 9});
+      fills.push_back([this](std::vector<double>& out) {
+        out.clear();
+        out.reserve(P_.owned * 9);
+        for (std::size_t i = 0; i < P_.owned; ++i)
+          for (int a = 0; a < 3; ++a) for (int b = 0; b < 3; ++b) out.push_back(P_.S[i](a, b));
+      });
     } else if (getters_.count(w)) scal(w);
   }
   try {
-    writer_->write(step_, t_, out, &series_);
+    writer_->write(step_, t_, static_cast<long>(P_.owned), specs, [&](std::size_t k, std::vector<double>& scratch) {
+      fills[k](scratch);
+      return static_cast<const double*>(scratch.data());
+    }, &series_);
   } catch (const std::runtime_error& e) {
     throw OutputError(e.what());
   }

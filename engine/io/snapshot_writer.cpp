@@ -197,14 +197,10 @@ void SnapshotWriter::check_open() const {
 void SnapshotWriter::write(long step, double time, const std::vector<FieldData>& fields,
                            const std::map<std::string, Series>* series) {
   check_open();
-  // Validate everything first so that a malformed call writes nothing.
+  // Validate the sizes here, the rest in the one-field-at-a-time write.
   long n = -1;
-  const FieldData* x = nullptr;
-  std::set<std::string> names;
+  std::vector<FieldSpec> specs;
   for (const auto& f : fields) {
-    if (!valid_link_name(f.name) || f.name == "position3")
-      throw std::invalid_argument("SnapshotWriter: bad field name '" + f.name + "'");
-    if (!names.insert(f.name).second) throw std::invalid_argument("SnapshotWriter: field '" + f.name + "' given twice");
     if (f.components < 1 || f.data.size() % static_cast<size_t>(f.components) != 0)
       throw std::invalid_argument(fmt::format("SnapshotWriter: field '{}' has {} values, not a multiple of {} components",
                                               f.name, f.data.size(), f.components));
@@ -212,15 +208,29 @@ void SnapshotWriter::write(long step, double time, const std::vector<FieldData>&
     if (n >= 0 && rows != n)
       throw std::invalid_argument(fmt::format("SnapshotWriter: field '{}' has {} particles, others {}", f.name, rows, n));
     n = rows;
-    if (f.name == "x") x = &f;
+    specs.push_back({f.name, f.components});
   }
-  if (!x || x->components != dim_)
+  write(step, time, n, specs, [&](std::size_t k, std::vector<double>&) { return fields[k].data.data(); }, series);
+}
+
+void SnapshotWriter::write(long step, double time, long n, const std::vector<FieldSpec>& fields, const FieldFill& fill,
+                           const std::map<std::string, Series>* series) {
+  check_open();
+  // Validate everything first so that a malformed call writes nothing.
+  bool has_x = false;
+  std::set<std::string> names;
+  for (const auto& f : fields) {
+    if (!valid_link_name(f.name) || f.name == "position3")
+      throw std::invalid_argument("SnapshotWriter: bad field name '" + f.name + "'");
+    if (!names.insert(f.name).second) throw std::invalid_argument("SnapshotWriter: field '" + f.name + "' given twice");
+    if (f.components < 1)
+      throw std::invalid_argument(fmt::format("SnapshotWriter: field '{}' has {} components", f.name, f.components));
+    if (f.name == "x") has_x = f.components == dim_;
+  }
+  if (!has_x)
     throw std::invalid_argument(fmt::format("SnapshotWriter: fields must include positions 'x' with {} components", dim_));
   if (series) check_series(*series);
-
-  std::vector<double> pos3(static_cast<size_t>(n) * 3, 0.0);
-  for (long i = 0; i < n; ++i)
-    for (int c = 0; c < dim_; ++c) pos3[static_cast<size_t>(i * 3 + c)] = x->data[static_cast<size_t>(i * dim_ + c)];
+  if (n < 0) n = 0;
 
   // The sequence number is taken even if writing fails, so a retry does not
   // collide with a half-written file.
@@ -232,8 +242,18 @@ void SnapshotWriter::write(long step, double time, const std::vector<FieldData>&
     h5.attribute(file, "step", H5T_STD_I64LE, H5T_NATIVE_LLONG, step_ll, "/");
     h5.attribute(file, "particles", H5T_STD_I64LE, H5T_NATIVE_LLONG, n_ll, "/");
     h5.attribute(file, "dim", H5T_STD_I32LE, H5T_NATIVE_INT, dim_, "/");
-    for (const auto& f : fields)
-      h5.dataset(file, f.name, f.data.data(), static_cast<hsize_t>(n), static_cast<hsize_t>(f.components), "/" + f.name);
+    std::vector<double> scratch, pos3;
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      const auto& f = fields[k];
+      const double* data = fill(k, scratch);
+      h5.dataset(file, f.name, data, static_cast<hsize_t>(n), static_cast<hsize_t>(f.components), "/" + f.name);
+      if (f.name == "x") {
+        pos3.assign(static_cast<size_t>(n) * 3, 0.0);
+        for (long i = 0; i < n; ++i)
+          for (int c = 0; c < dim_; ++c) pos3[static_cast<size_t>(i * 3 + c)] = data[static_cast<size_t>(i * dim_ + c)];
+      }
+    }
+    scratch = {};
     h5.dataset(file, "position3", pos3.data(), static_cast<hsize_t>(n), 3, "/position3");
   });
 

@@ -23,6 +23,7 @@
 // <dir>/<name>.xdmf: see io/xdmf.hpp; rewritten atomically with the index.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -65,6 +66,17 @@ class SnapshotWriter {
   // written), std::runtime_error for I/O failures.
   // `series`, if given, replaces the series the index holds.
   void write(long step, double time, const std::vector<FieldData>& fields,
+             const std::map<std::string, Series>* series = nullptr);
+  // The same, one field at a time: fill(k, scratch) returns the n x
+  // components values of field k (in scratch, or its own storage), which
+  // need to live only until the next call. A run's writer holds one field's
+  // copy instead of all of them (0.2 kB per particle on the 3-D bar).
+  struct FieldSpec {
+    std::string name;
+    int components = 1;
+  };
+  using FieldFill = std::function<const double*(std::size_t k, std::vector<double>& scratch)>;
+  void write(long step, double time, long n, const std::vector<FieldSpec>& fields, const FieldFill& fill,
              const std::map<std::string, Series>* series = nullptr);
   // Replaces the series under /series with `series`.
   void write_series(const std::map<std::string, Series>& series);

@@ -223,7 +223,11 @@ class PairList {
         });
         slot_[i].end = static_cast<int>(out.size());
       }
+      // push_back leaves up to twice the candidates' memory reserved; per
+      // chunk the exact copy costs little and holds no second full list
+      if (out.capacity() > out.size() + out.size() / 8 + 64) out.shrink_to_fit();
       pj_[c].resize(out.size());
+      pj_[c].shrink_to_fit();
     }
     for (std::size_t c = 0; c < nchunks; ++c) base_[c + 1] = base_[c] + cj_[c].size();
     slots_ = base_[nchunks];

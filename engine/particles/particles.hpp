@@ -57,18 +57,28 @@ struct Particles {
   FieldSet fields;
 
  private:
+  // f resized to n entries, new ones `zero`. Growing past the capacity
+  // reserves n plus 1/32, not the doubling std::vector::resize does: the
+  // first mirror-ghost set would otherwise double every field's memory
+  // (measured: 0.4 kB per particle on the 3-D bar), and the slack keeps a
+  // slowly growing ghost set from reallocating at every rebuild.
+  template <class T>
+  static void grow(std::vector<T>& f, std::size_t n, const T& zero) {
+    if (n > f.capacity()) f.reserve(n + n / 32 + 16);
+    f.resize(n, zero);
+  }
   // The one list of fields and the effects that own them; new entries are zero.
   void resize_all(std::size_t n) {
-    for (auto* f : {&x, &v, &a}) f->resize(n, Vec::Zero());
-    for (auto* f : {&m, &rho, &e, &h, &c, &p, &drho, &de_old, &de_new, &de, &rho0}) f->resize(n, 0.0);
-    body.resize(n); material.resize(n); fixed.resize(n);
-    if (fields.strength) { S.resize(n, Mat3::Zero()); L.resize(n, Mat::Zero()); eps_p.resize(n, 0.0); }
-    if (fields.viscosity) { a_av.resize(n, Vec::Zero()); de_av.resize(n, 0.0); mu_max.resize(n, 0.0); }
-    if (fields.correction) { a_av_smooth.resize(n, Vec::Zero()); de_av_smooth.resize(n, 0.0); }
-    if (fields.artificial_stress) R.resize(n, Mat::Zero());
-    if (fields.xsph) v_xsph.resize(n, Vec::Zero());
-    if (fields.av_switch) alpha_av.resize(n, 0.0);
-    if (fields.work_velocity) v_work.resize(n, Vec::Zero());
+    for (auto* f : {&x, &v, &a}) grow(*f, n, Vec::Zero().eval());
+    for (auto* f : {&m, &rho, &e, &h, &c, &p, &drho, &de_old, &de_new, &de, &rho0}) grow(*f, n, 0.0);
+    grow(body, n, 0); grow(material, n, 0); grow(fixed, n, static_cast<unsigned char>(0));
+    if (fields.strength) { grow(S, n, Mat3::Zero().eval()); grow(L, n, Mat::Zero().eval()); grow(eps_p, n, 0.0); }
+    if (fields.viscosity) { grow(a_av, n, Vec::Zero().eval()); grow(de_av, n, 0.0); grow(mu_max, n, 0.0); }
+    if (fields.correction) { grow(a_av_smooth, n, Vec::Zero().eval()); grow(de_av_smooth, n, 0.0); }
+    if (fields.artificial_stress) grow(R, n, Mat::Zero().eval());
+    if (fields.xsph) grow(v_xsph, n, Vec::Zero().eval());
+    if (fields.av_switch) grow(alpha_av, n, 0.0);
+    if (fields.work_velocity) grow(v_work, n, Vec::Zero().eval());
   }
 
  public:
