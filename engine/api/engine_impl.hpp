@@ -22,6 +22,7 @@
 #include "kernels/cubic_spline.hpp"
 #include "kernels/wendland_c2.hpp"
 #include "neighbors/neighbour_pass.hpp"
+#include "parallel/pair_loop.hpp"
 #include "parallel/threads.hpp"
 #include "physics/artificial_stress.hpp"
 #include "physics/av_switch_pass.hpp"
@@ -349,22 +350,28 @@ void Engine<D>::check_state() const {
     throw RunError(o.str());
   };
   // rho <= 0 first: it is the cause, a NaN sound speed from it the symptom.
-  for (std::size_t i = 0; i < P_.owned; ++i)
-    if (!(P_.rho[i] > 0)) {
-      std::ostringstream o;
-      o << "field 'rho' is not positive (rho = " << P_.rho[i] << ")";
-      fail(i, o.str());
-    }
+  // Each scan runs in parallel and names the lowest failing index, as the
+  // serial scan did (the same diagnosis for any thread count).
+  const std::size_t n = P_.owned;
+  if (const std::size_t i = first_particle_where(n, [&](std::size_t k) { return !(P_.rho[k] > 0); }); i < n) {
+    std::ostringstream o;
+    o << "field 'rho' is not positive (rho = " << P_.rho[i] << ")";
+    fail(i, o.str());
+  }
   // Every field, so that a NaN born in a rate or the stress (a, S, L, ...) is
   // caught the step it appears, naming the field, not steps later in x.
   visit_fields(P_, [&](const char* name, const auto& f) {
-    for (std::size_t i = 0; i < P_.owned; ++i)
-      if (!detail::finite_value(f[i])) fail(i, std::string("field '") + name + "' is not finite (NaN or Inf)");
+    if (const std::size_t i = first_particle_where(n, [&](std::size_t k) { return !detail::finite_value(f[k]); }); i < n)
+      fail(i, std::string("field '") + name + "' is not finite (NaN or Inf)");
   });
-  for (std::size_t i = 0; i < P_.owned; ++i) {
-    bool inside = true;
-    for (int d = 0; d < D; ++d) inside = inside && P_.x[i][d] >= domain_lo_[d] && P_.x[i][d] <= domain_hi_[d];
-    if (!inside) {
+  auto inside = [&](std::size_t i) {
+    bool in = true;
+    for (int d = 0; d < D; ++d) in = in && P_.x[i][d] >= domain_lo_[d] && P_.x[i][d] <= domain_hi_[d];
+    return in;
+  };
+  auto too_fast = [&](std::size_t i) { return max_speed_ > 0 && P_.v[i].norm() > max_speed_; };
+  if (const std::size_t i = first_particle_where(n, [&](std::size_t k) { return !inside(k) || too_fast(k); }); i < n) {
+    if (!inside(i)) {
       std::ostringstream o;
       o << "field 'x' left the domain [(";
       for (int d = 0; d < D; ++d) o << (d ? ", " : "") << domain_lo_[d];
@@ -373,7 +380,7 @@ void Engine<D>::check_state() const {
       o << ")]" << (scene_.guards.domain_given ? "" : " (the default: the initial bounding box grown by 100 of its sizes; set sph.simulation{ domain = ... } if this is physical)");
       fail(i, o.str());
     }
-    if (max_speed_ > 0 && P_.v[i].norm() > max_speed_) {
+    if (too_fast(i)) {
       std::ostringstream o;
       o << "field 'v': speed " << P_.v[i].norm() << " exceeds max_speed = " << max_speed_
         << (scene_.guards.max_speed > 0 ? "" : " (the default: 100 x the largest initial speed or sound speed; set sph.simulation{ max_speed = ... } if this is physical)");

@@ -17,9 +17,12 @@
 // stress is integrated from S^n with the midpoint velocity gradient
 // (jaumann_update's own midpoint handles the rotation), eps_p from eps_p^n.
 // Fixed particles keep their prescribed velocity; their x follows it.
+// The particle loops are threaded (for_each_particle): each iteration
+// touches one particle, so any thread count gives bitwise the same state.
 #pragma once
 #include <vector>
 
+#include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
@@ -39,12 +42,12 @@ class PredictorCorrector {
     // predictor: q* = q^n + dt/2 r^n (the constitutive update from the current S)
     ctx.dt = half;
     pipe.run(Stage::Constitutive, ctx);
-    for (std::size_t i = 0; i < n; ++i) {
+    for_each_particle(n, [&](std::size_t i) {
       P.x[i] += half * velocity(P, i);
       if (!P.fixed[i]) P.v[i] += half * P.a[i];
       P.rho[i] += half * P.drho[i];
       P.e[i] += half * (P.de_new[i] + P.de[i]);
-    }
+    });
     evaluate(pipe, ctx, half);
     // corrector: q^{n+1} = q^n + dt r*
     ctx.dt = dt;
@@ -55,13 +58,13 @@ class PredictorCorrector {
     ctx.S_base = nullptr;
     ctx.eps_p_base = nullptr;
     ctx.alpha_base = nullptr;
-    for (std::size_t i = 0; i < n; ++i) {
+    for_each_particle(n, [&](std::size_t i) {
       const Vec vel = velocity(P, i);
       P.x[i] = x0_[i] + dt * vel;
       if (!P.fixed[i]) P.v[i] = v0_[i] + dt * P.a[i];
       P.rho[i] = rho0_[i] + dt * P.drho[i];
       P.e[i] = e0_[i] + dt * (P.de_new[i] + P.de[i]);
-    }
+    });
     evaluate(pipe, ctx, half);
   }
 
@@ -81,17 +84,18 @@ class PredictorCorrector {
     pipe.run(Stage::Correction, ctx);
   }
 
+  // Copies in parallel: sized once (resize keeps the capacity), then filled.
   void save(const Particles<D>& P) {
     const std::size_t n = P.owned;
-    x0_.assign(P.x.begin(), P.x.begin() + n);
-    v0_.assign(P.v.begin(), P.v.begin() + n);
-    rho0_.assign(P.rho.begin(), P.rho.begin() + n);
-    e0_.assign(P.e.begin(), P.e.begin() + n);
-    if (P.fields.strength) {
-      S0_.assign(P.S.begin(), P.S.begin() + n);
-      eps0_.assign(P.eps_p.begin(), P.eps_p.begin() + n);
-    }
-    if (P.fields.av_switch) alpha0_.assign(P.alpha_av.begin(), P.alpha_av.begin() + n);
+    x0_.resize(n); v0_.resize(n); rho0_.resize(n); e0_.resize(n);
+    const bool strength = P.fields.strength, sw = P.fields.av_switch;
+    if (strength) { S0_.resize(n); eps0_.resize(n); }
+    if (sw) alpha0_.resize(n);
+    for_each_particle(n, [&](std::size_t i) {
+      x0_[i] = P.x[i]; v0_[i] = P.v[i]; rho0_[i] = P.rho[i]; e0_[i] = P.e[i];
+      if (strength) { S0_[i] = P.S[i]; eps0_[i] = P.eps_p[i]; }
+      if (sw) alpha0_[i] = P.alpha_av[i];
+    });
   }
 
   std::vector<Vec> x0_, v0_;

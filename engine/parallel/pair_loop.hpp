@@ -38,4 +38,16 @@ void for_each_particle(std::size_t n, F&& f) {
   for (long i = 0; i < m; ++i) f(static_cast<std::size_t>(i));
 }
 
+// The smallest i in [0, n) with pred(i), or n: a parallel scan whose answer
+// does not depend on the thread count (for the guards' diagnosis).
+template <class Pred>
+std::size_t first_particle_where(std::size_t n, Pred&& pred) {
+  const long m = static_cast<long>(n);
+  long first = m;
+#pragma omp parallel for schedule(static) reduction(min : first) if (m > 4096)
+  for (long i = 0; i < m; ++i)
+    if (i < first && pred(static_cast<std::size_t>(i))) first = i;
+  return static_cast<std::size_t>(first);
+}
+
 }  // namespace sphlua

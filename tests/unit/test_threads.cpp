@@ -57,12 +57,13 @@ struct State {
   long particles = 0;
 };
 
-State run_with(int threads, double skin = 0.2) {
+State run_with(int threads, double skin = 0.2, IntegratorKind integrator = IntegratorKind::Leapfrog, long steps = 40) {
   set_threads(threads);
   SceneSpec s = busy_scene();
   s.neighbour_skin = skin;
+  s.integrator = integrator;
   auto sim = Simulation::create(s);
-  sim->advance(40);
+  sim->advance(steps);
   State out;
   auto& v = sim->state();
   out.particles = v.particle_count();
@@ -93,6 +94,22 @@ TEST_CASE("threads: 1 and 2 threads agree to round-off, two 2-thread runs bitwis
   const State one = run_with(1), two = run_with(2), again = run_with(2);
   REQUIRE(one.particles > 2000);  // enough for the loops to be split
   // the discs have met: a state still equal to the start would pass trivially
+  double emax = 0;
+  for (double v : one.fields[5]) emax = std::max(emax, std::abs(v));
+  INFO("max |e| = " << emax);
+  REQUIRE(emax > 1.0);
+  CHECK(relative_difference(one, two) < 1e-12);
+  REQUIRE(two.fields.size() == again.fields.size());
+  for (std::size_t f = 0; f < two.fields.size(); ++f) CHECK(two.fields[f] == again.fields[f]);
+}
+
+// The predictor-corrector's own loops (predictor, corrector, the saved
+// state) are threaded too, and so is the guards' scan after each step.
+TEST_CASE("threads: the predictor-corrector, 1 and 2 threads agree to round-off, two 2-thread runs bitwise", "[threads]") {
+  if (!threads_available()) { WARN("built without OpenMP: nothing to compare"); return; }
+  const auto pc = IntegratorKind::PredictorCorrector;
+  const State one = run_with(1, 0.2, pc, 40), two = run_with(2, 0.2, pc, 40), again = run_with(2, 0.2, pc, 40);
+  REQUIRE(one.particles > 2000);
   double emax = 0;
   for (double v : one.fields[5]) emax = std::max(emax, std::abs(v));
   INFO("max |e| = " << emax);
