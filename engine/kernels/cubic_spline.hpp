@@ -29,6 +29,21 @@ struct CubicSpline {
     else if (q < 2.0) { const Real t = 2.0 - q; f = 0.25 * t * t * t; }
     return norm(h) * f;
   }
+  // W and (dW/dr)/r together, with one division for 1/h (pair loops
+  // evaluate them for every pair in every pass; W() and dWdr() take four).
+  // Equal to W(r, h) and dWdr(r, h)/r to round-off.
+  static void W_F(Real r, Real h, Real& W, Real& F) {
+    const Real ih = 1.0 / h;
+    const Real q = r * ih;
+    Real ihd = ih;
+    for (int k = 1; k < D; ++k) ihd *= ih;
+    const Real nrm = sigma() * ihd;
+    Real f = 0.0, df = 0.0;
+    if (q < 1.0) { f = 1.0 - 1.5 * q * q + 0.75 * q * q * q; df = -3.0 * q + 2.25 * q * q; }
+    else if (q < 2.0) { const Real t = 2.0 - q; f = 0.25 * t * t * t; df = -0.75 * t * t; }
+    W = nrm * f;
+    F = r > 0 ? nrm * ih * df / r : 0.0;
+  }
   // dW/dr
   static Real dWdr(Real r, Real h) {
     const Real q = r / h;

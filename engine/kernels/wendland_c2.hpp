@@ -33,6 +33,25 @@ struct WendlandC2 {
     if constexpr (D == 1) return norm(h) * t * t * t * (1.0 + 3.0 * u);
     else return norm(h) * t * t * t * t * (1.0 + 4.0 * u);
   }
+  // W and (dW/dr)/r together, one division for 1/h (see cubic_spline.hpp).
+  static void W_F(Real r, Real h, Real& W, Real& F) {
+    const Real ih = 1.0 / h;
+    const Real u = 0.5 * r * ih;
+    W = 0.0;
+    F = 0.0;
+    if (u >= 1.0) return;
+    Real ihd = ih;
+    for (int k = 1; k < D; ++k) ihd *= ih;
+    const Real nrm = sigma() * ihd;
+    const Real t = 1.0 - u;
+    if constexpr (D == 1) {
+      W = nrm * t * t * t * (1.0 + 3.0 * u);
+      F = r > 0 ? nrm * (-12.0 * u * t * t) * 0.5 * ih / r : 0.0;
+    } else {
+      W = nrm * t * t * t * t * (1.0 + 4.0 * u);
+      F = r > 0 ? nrm * (-20.0 * u * t * t * t) * 0.5 * ih / r : 0.0;
+    }
+  }
   static Real dWdr(Real r, Real h) {
     const Real u = 0.5 * r / h;
     if (u >= 1.0) return 0.0;

@@ -88,8 +88,9 @@ class PairList {
     const Vec xij = (*x_)[i] - (*x_)[j];
     const Real r = std::sqrt(xij.squaredNorm());
     const Real hij = 0.5 * ((*h_)[i] + (*h_)[j]);
-    const Real F = r > 0 ? Kernel::dWdr(r, hij) / r : 0.0;
-    return {i, j, Kernel::W(r, hij), F, xij};
+    Real W, F;
+    Kernel::W_F(r, hij, W, F);
+    return {i, j, W, F, xij};
   }
 
   // f(k, pair) over i's near pairs, then over its far pairs.

@@ -69,7 +69,7 @@ struct PairForce {
 };
 
 template <int D, bool AV, bool ArtStress, bool Switch, bool Volume>
-inline PairForce<D> pair_force(const Particles<D>& P, const std::vector<typename Dim<D>::Mat>& sr2,
+[[gnu::always_inline]] inline PairForce<D> pair_force(const Particles<D>& P, const std::vector<typename Dim<D>::Mat>& sr2,
                                const std::vector<typename Dim<D>::Vec>& v, const Pair<D>& pr,
                                const typename Dim<D>::Vec& g, const ViscosityParams& av,
                                const ArtificialStressWeight<D>& asw, Real eta2) {
