@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -22,6 +23,7 @@
 #include "kernels/cubic_spline.hpp"
 #include "kernels/wendland_c2.hpp"
 #include "neighbors/neighbour_pass.hpp"
+#include "parallel/pair_loop.hpp"
 #include "parallel/threads.hpp"
 #include "physics/artificial_stress.hpp"
 #include "physics/av_switch_pass.hpp"
@@ -71,7 +73,7 @@ Engine<D>::Engine(SceneSpec scene) : scene_(std::move(scene)) {
   const int nb = static_cast<int>(scene_.bodies.size());
   body_pair_force_.assign(nb * nb, Vec::Zero());
   contact_closed_.assign(nb * nb, 0);
-  ctx_ = std::make_unique<StepContext<D>>(StepContext<D>{P_, pairs_, active_, body_force_, body_pair_force_, contact_closed_, pair_force_, pair_force_split_, 0.0});
+  ctx_ = std::make_unique<StepContext<D>>(StepContext<D>{P_, pairs_, active_, body_force_, body_pair_force_, contact_closed_, stress_weight_, 0.0});
   ctx_->bodies = nb;
   getters_ = scalar_fields(P_);
   for (const auto& f : scene_.output.fields)
@@ -94,6 +96,7 @@ void Engine<D>::build_particles() {
   fs.artificial_stress = scene_.artificial_stress.enabled;
   fs.xsph = scene_.xsph.enabled;
   fs.av_switch = fs.viscosity && scene_.viscosity.av_switch == AvSwitch::MorrisMonaghan;
+  fs.work_velocity = fs.viscosity && scene_.integrator == IntegratorKind::Leapfrog;
   if (fs.artificial_stress && !fs.strength)
     throw SceneError("artificial_stress", "artificial stress acts on the stress tensor: it needs a material with strength");
   if (scene_.planar == Planar::Stress) {
@@ -158,6 +161,7 @@ void Engine<D>::build_pipeline_with() {
   const bool leapfrog = scene_.integrator == IntegratorKind::Leapfrog;
   using PassPtr = std::unique_ptr<Pass<D>>;
   const ArtificialStressWeight<D> asw{K::W(1.0 / scene_.hdx, 1.0), scene_.artificial_stress.n};
+  const ViscosityParams vp{scene_.viscosity.alpha, scene_.viscosity.beta, scene_.viscosity.eta};
 
   std::shared_ptr<MirrorGhosts<D>> mirror;
   if (!scene_.planes.empty()) {
@@ -174,20 +178,23 @@ void Engine<D>::build_pipeline_with() {
   if (scene_.volume_continuity && !multibody)
     notes_.push_back("continuity = volume with one body: the momentum equation keeps the sigma/rho^2 form");
   if (leapfrog)
-    pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool V>() -> PassPtr {
-      if constexpr (R && !S) return nullptr;
-      else return std::make_unique<WorkPass<D, A, S, R, C, V>>(asw);
-    }, av, strength, art, contact, volume));
+    pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool W, bool V>() -> PassPtr {
+      if constexpr ((R && !S) || (W && !A)) return nullptr;
+      else return std::make_unique<WorkPass<D, A, S, R, C, W, V>>(vp, asw);
+    }, av, strength, art, contact, P_.fields.av_switch, volume));
   if (P_.fields.xsph && leapfrog) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps));
   if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::Rebuild));
   pairs_.skin = scene_.neighbour_skin;
   pipe_.add(std::make_unique<NeighbourPass<D, K>>(scene_.neighbour_skin));
-  if (P_.fields.xsph && !leapfrog) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps, Stage::Pair1));
   pipe_.add(dispatch_bools([&]<bool S, bool C, bool Vol>() -> PassPtr {
     return std::make_unique<ContinuityPass<D, S, C, Vol>>(scene_.hdx);
   }, strength, contact, scene_.volume_continuity));
   if (scene_.gradient_correction)
     pipe_.add(dispatch_bools([&]<bool C>() -> PassPtr { return std::make_unique<GradientCorrectionPass<D, C>>(); }, contact));
+  // after the continuity pass, which decides the contact activity of this
+  // evaluation's pairs (XSPH skips inactive pairs; before, it read the last
+  // evaluation's activity, indexed for another pair list)
+  if (P_.fields.xsph && !leapfrog) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps, Stage::Pair1));
 
   // Point passes: one per material, each with its model as a template argument.
   for (std::size_t mi = 0; mi < scene_.materials.size(); ++mi) {
@@ -219,7 +226,6 @@ void Engine<D>::build_pipeline_with() {
     }, make_eos(mat));
   }
 
-  const ViscosityParams vp{scene_.viscosity.alpha, scene_.viscosity.beta, scene_.viscosity.eta};
   if (art) pipe_.add(std::make_unique<ArtificialStressPass<D>>(scene_.artificial_stress.eps));
   if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::State));
   const bool sw = P_.fields.av_switch;
@@ -375,22 +381,28 @@ void Engine<D>::check_state() const {
     throw RunError(o.str());
   };
   // rho <= 0 first: it is the cause, a NaN sound speed from it the symptom.
-  for (std::size_t i = 0; i < P_.owned; ++i)
-    if (!(P_.rho[i] > 0)) {
-      std::ostringstream o;
-      o << "field 'rho' is not positive (rho = " << P_.rho[i] << ")";
-      fail(i, o.str());
-    }
+  // Each scan runs in parallel and names the lowest failing index, as the
+  // serial scan did (the same diagnosis for any thread count).
+  const std::size_t n = P_.owned;
+  if (const std::size_t i = first_particle_where(n, [&](std::size_t k) { return !(P_.rho[k] > 0); }); i < n) {
+    std::ostringstream o;
+    o << "field 'rho' is not positive (rho = " << P_.rho[i] << ")";
+    fail(i, o.str());
+  }
   // Every field, so that a NaN born in a rate or the stress (a, S, L, ...) is
   // caught the step it appears, naming the field, not steps later in x.
   visit_fields(P_, [&](const char* name, const auto& f) {
-    for (std::size_t i = 0; i < P_.owned; ++i)
-      if (!detail::finite_value(f[i])) fail(i, std::string("field '") + name + "' is not finite (NaN or Inf)");
+    if (const std::size_t i = first_particle_where(n, [&](std::size_t k) { return !detail::finite_value(f[k]); }); i < n)
+      fail(i, std::string("field '") + name + "' is not finite (NaN or Inf)");
   });
-  for (std::size_t i = 0; i < P_.owned; ++i) {
-    bool inside = true;
-    for (int d = 0; d < D; ++d) inside = inside && P_.x[i][d] >= domain_lo_[d] && P_.x[i][d] <= domain_hi_[d];
-    if (!inside) {
+  auto inside = [&](std::size_t i) {
+    bool in = true;
+    for (int d = 0; d < D; ++d) in = in && P_.x[i][d] >= domain_lo_[d] && P_.x[i][d] <= domain_hi_[d];
+    return in;
+  };
+  auto too_fast = [&](std::size_t i) { return max_speed_ > 0 && P_.v[i].norm() > max_speed_; };
+  if (const std::size_t i = first_particle_where(n, [&](std::size_t k) { return !inside(k) || too_fast(k); }); i < n) {
+    if (!inside(i)) {
       std::ostringstream o;
       o << "field 'x' left the domain [(";
       for (int d = 0; d < D; ++d) o << (d ? ", " : "") << domain_lo_[d];
@@ -399,7 +411,7 @@ void Engine<D>::check_state() const {
       o << ")]" << (scene_.guards.domain_given ? "" : " (the default: the initial bounding box grown by 100 of its sizes; set sph.simulation{ domain = ... } if this is physical)");
       fail(i, o.str());
     }
-    if (max_speed_ > 0 && P_.v[i].norm() > max_speed_) {
+    if (too_fast(i)) {
       std::ostringstream o;
       o << "field 'v': speed " << P_.v[i].norm() << " exceeds max_speed = " << max_speed_
         << (scene_.guards.max_speed > 0 ? "" : " (the default: 100 x the largest initial speed or sound speed; set sph.simulation{ max_speed = ... } if this is physical)");
@@ -521,19 +533,26 @@ template <int D>
 void Engine<D>::write_snapshot() {
   if (!writer_) return;
   const auto t0 = Clock::now();
-  std::vector<FieldData> out;
+  // One field at a time (SnapshotWriter's fill): each is copied out of the
+  // particle arrays only while it is written.
+  std::vector<SnapshotWriter::FieldSpec> specs;
+  std::vector<std::function<void(std::vector<double>&)>> fills;
   auto vec = [&](const std::string& name, const std::vector<Vec>& v) {
-    FieldData f{name, D, {}};
-    f.data.reserve(P_.owned * D);
-    for (std::size_t i = 0; i < P_.owned; ++i) for (int d = 0; d < D; ++d) f.data.push_back(v[i][d]);
-    out.push_back(std::move(f));
+    specs.push_back({name, D});
+    fills.push_back([&v, this](std::vector<double>& out) {
+      out.clear();
+      out.reserve(P_.owned * D);
+      for (std::size_t i = 0; i < P_.owned; ++i) for (int d = 0; d < D; ++d) out.push_back(v[i][d]);
+    });
   };
   auto scal = [&](const std::string& name) {
-    FieldData f{name, 1, {}};
-    const auto& g = getter(name);
-    f.data.reserve(P_.owned);
-    for (std::size_t i = 0; i < P_.owned; ++i) f.data.push_back(g(i));
-    out.push_back(std::move(f));
+    specs.push_back({name, 1});
+    const ScalarGetter* g = &getter(name);
+    fills.push_back([g, this](std::vector<double>& out) {
+      out.clear();
+      out.reserve(P_.owned);
+      for (std::size_t i = 0; i < P_.owned; ++i) out.push_back((*g)(i));
+    });
   };
   std::vector<std::string> want = scene_.output.fields;
   if (want.empty()) {
@@ -548,15 +567,20 @@ void Engine<D>::write_snapshot() {
     else if (w == "a") vec("a", P_.a);
     else if (w == "a_av" && P_.fields.viscosity) vec("a_av", P_.a_av);
     else if (w == "S" && P_.fields.strength) {
-      FieldData f{"S", 9, {}};
-      f.data.reserve(P_.owned * 9);
-      for (std::size_t i = 0; i < P_.owned; ++i)
-        for (int a = 0; a < 3; ++a) for (int b = 0; b < 3; ++b) f.data.push_back(P_.S[i](a, b));
-      out.push_back(std::move(f));
+      specs.push_back({"S", 9});
+      fills.push_back([this](std::vector<double>& out) {
+        out.clear();
+        out.reserve(P_.owned * 9);
+        for (std::size_t i = 0; i < P_.owned; ++i)
+          for (int a = 0; a < 3; ++a) for (int b = 0; b < 3; ++b) out.push_back(P_.S[i](a, b));
+      });
     } else if (getters_.count(w)) scal(w);
   }
   try {
-    writer_->write(step_, t_, out, &series_);
+    writer_->write(step_, t_, static_cast<long>(P_.owned), specs, [&](std::size_t k, std::vector<double>& scratch) {
+      fills[k](scratch);
+      return static_cast<const double*>(scratch.data());
+    }, &series_);
   } catch (const std::runtime_error& e) {
     throw OutputError(e.what());
   }

@@ -26,6 +26,7 @@ void visit_fields(P& p, F&& f) {
   if (p.fields.av_switch) f("alpha_av", p.alpha_av);
   if (p.fields.friction) f("friction_power", p.friction_power);
   if (p.fields.plane_stress) f("thickness", p.thickness);
+  if (p.fields.work_velocity) f("v_work", p.v_work);
 }
 
 template <class P, class F>

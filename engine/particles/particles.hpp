@@ -19,6 +19,7 @@ struct FieldSet {
   bool av_switch = false;   // alpha_av
   bool friction = false;    // friction_power (walls with Coulomb friction)
   bool plane_stress = false;  // thickness (2-D plane stress)
+  bool work_velocity = false;  // v_work: leapfrog with AV (the work pass recomputes the old AV)
 };
 
 template <int D>
@@ -45,6 +46,7 @@ struct Particles {
   std::vector<Real> de_av;
   std::vector<Real> mu_max;        // max_j |mu_ij|, for the AV time-step limit
   std::vector<Real> alpha_av;      // per-particle AV alpha (Morris-Monaghan switch)
+  std::vector<Vec> v_work;         // the velocity the last momentum pass saw (leapfrog + AV: work_pass.hpp)
   // correction
   std::vector<Vec> a_av_smooth;
   std::vector<Real> de_av_smooth;
@@ -61,19 +63,30 @@ struct Particles {
   FieldSet fields;
 
  private:
+  // f resized to n entries, new ones `zero`. Growing past the capacity
+  // reserves n plus 1/32, not the doubling std::vector::resize does: the
+  // first mirror-ghost set would otherwise double every field's memory
+  // (measured: 0.4 kB per particle on the 3-D bar), and the slack keeps a
+  // slowly growing ghost set from reallocating at every rebuild.
+  template <class T>
+  static void grow(std::vector<T>& f, std::size_t n, const T& zero) {
+    if (n > f.capacity()) f.reserve(n + n / 32 + 16);
+    f.resize(n, zero);
+  }
   // The one list of fields and the effects that own them; new entries are zero.
   void resize_all(std::size_t n) {
-    for (auto* f : {&x, &v, &a}) f->resize(n, Vec::Zero());
-    for (auto* f : {&m, &rho, &e, &h, &c, &p, &drho, &de_old, &de_new, &de, &rho0}) f->resize(n, 0.0);
-    body.resize(n); material.resize(n); fixed.resize(n);
-    if (fields.strength) { S.resize(n, Mat3::Zero()); L.resize(n, Mat::Zero()); eps_p.resize(n, 0.0); }
-    if (fields.viscosity) { a_av.resize(n, Vec::Zero()); de_av.resize(n, 0.0); mu_max.resize(n, 0.0); }
-    if (fields.correction) { a_av_smooth.resize(n, Vec::Zero()); de_av_smooth.resize(n, 0.0); }
-    if (fields.artificial_stress) R.resize(n, Mat::Zero());
-    if (fields.xsph) v_xsph.resize(n, Vec::Zero());
-    if (fields.av_switch) alpha_av.resize(n, 0.0);
-    if (fields.friction) friction_power.resize(n, 0.0);
-    if (fields.plane_stress) thickness.resize(n, 1.0);
+    for (auto* f : {&x, &v, &a}) grow(*f, n, Vec::Zero().eval());
+    for (auto* f : {&m, &rho, &e, &h, &c, &p, &drho, &de_old, &de_new, &de, &rho0}) grow(*f, n, 0.0);
+    grow(body, n, 0); grow(material, n, 0); grow(fixed, n, static_cast<unsigned char>(0));
+    if (fields.strength) { grow(S, n, Mat3::Zero().eval()); grow(L, n, Mat::Zero().eval()); grow(eps_p, n, 0.0); }
+    if (fields.viscosity) { grow(a_av, n, Vec::Zero().eval()); grow(de_av, n, 0.0); grow(mu_max, n, 0.0); }
+    if (fields.correction) { grow(a_av_smooth, n, Vec::Zero().eval()); grow(de_av_smooth, n, 0.0); }
+    if (fields.artificial_stress) grow(R, n, Mat::Zero().eval());
+    if (fields.xsph) grow(v_xsph, n, Vec::Zero().eval());
+    if (fields.av_switch) grow(alpha_av, n, 0.0);
+    if (fields.work_velocity) grow(v_work, n, Vec::Zero().eval());
+    if (fields.friction) grow(friction_power, n, 0.0);
+    if (fields.plane_stress) grow(thickness, n, 1.0);
   }
 
  public:
@@ -108,6 +121,7 @@ struct Particles {
     if (fields.av_switch) out.push_back("alpha_av");
     if (fields.friction) out.push_back("friction_power");
     if (fields.plane_stress) out.push_back("thickness");
+    if (fields.work_velocity) out.push_back("v_work");
     return out;
   }
 };

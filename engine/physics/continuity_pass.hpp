@@ -106,7 +106,7 @@ class ContinuityPass final : public Pass<D> {
       if (pr.xij.squaredNorm() > touch * touch) return;
       if ((P.v[pr.i] - P.v[pr.j]).dot(pr.xij) < 0) ctx.contact_closed[a * nb + b] = ctx.contact_closed[b * nb + a] = 1;
     });
-    ctx.active.resize(ctx.pairs.size());
+    ctx.active.assign(ctx.pairs.slots(), 0);  // indexed by pair slot; the slots of no pair stay 0
     for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
       const int a = P.body[pr.i], b = P.body[pr.j];
       ctx.active[k] = a == b || ctx.contact_closed[a * nb + b];
