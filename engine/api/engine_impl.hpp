@@ -258,7 +258,11 @@ void Engine<D>::build_pipeline_with() {
     notes_.push_back("correction requested but viscosity is off: there is no AV to correct, no correction pass");
   // Friction last: it needs the wall's normal force (the momentum pass's pair
   // forces) and the tangential force of everything else.
-  if (P_.fields.friction) pipe_.add(std::make_unique<WallFrictionPass<D>>(mirror));
+  if (P_.fields.friction)
+    pipe_.add(dispatch_bools([&]<bool A, bool R, bool W, bool V>() -> PassPtr {
+      if constexpr (W && !A) return nullptr;
+      else return std::make_unique<WallFrictionPass<D, A, R, W, V>>(mirror, vp, asw);
+    }, av, art, sw, volume));
   if (multibody && !contact)
     notes_.push_back("contact = continuum: bodies interact as one continuum and can stick in tension");
 }

@@ -1,8 +1,9 @@
 // Coulomb friction on rigid wall planes (formulation.md 9), option per plane.
 // The mirror ghosts give each particle near a wall the normal force the
 // wall exerts on it, N_i = n . sum_g m_i m_g f_ig over its pairs with that
-// plane's ghosts (f_ig as the momentum pass kept it: stress, AV and
-// artificial stress). Friction adds a tangential force opposing the sliding
+// plane's ghosts (f_ig recomputed by the momentum pass's pair_force() on
+// the same pairs and state, so bitwise its force: stress, AV and artificial
+// stress; the pair forces are not stored). Friction adds a tangential force opposing the sliding
 // that is at most mu N_i (slip) and otherwise just what holds the particle
 // (stick):
 //   v*  = v_t + dt a_t              the tangential velocity the force would give over a step
@@ -20,7 +21,7 @@
 // rate (total energy stays conserved to the integrator's accuracy) and kept
 // per particle as friction_power [W] for reports.
 // Runs last, after momentum, body force and the correction.
-// Reads: pair_force, pairs (ghost pairs), v, a, m, ghost sources/planes.
+// Reads: stress_weight, pairs (ghost pairs), v, a, m, h, rho, c, (R, alpha_av), ghost sources/planes.
 // Writes: a, de, friction_power.
 #pragma once
 #include <algorithm>
@@ -30,15 +31,17 @@
 #include <vector>
 
 #include "boundaries/mirror_planes.hpp"
+#include "physics/momentum_pass.hpp"
 #include "pipeline/pass.hpp"
 
 namespace sphlua {
 
-template <int D>
+template <int D, bool AV, bool ArtStress, bool Switch, bool Volume>
 class WallFrictionPass final : public Pass<D> {
  public:
   using Vec = typename Dim<D>::Vec;
-  explicit WallFrictionPass(std::shared_ptr<const MirrorGhosts<D>> m) : m_(std::move(m)) {}
+  WallFrictionPass(std::shared_ptr<const MirrorGhosts<D>> m, ViscosityParams av, ArtificialStressWeight<D> asw)
+      : m_(std::move(m)), av_(av), asw_(asw) {}
   std::string name() const override { return "wall_friction"; }
   Stage stage() const override { return Stage::Correction; }
   std::string terms() const override {
@@ -52,15 +55,19 @@ class WallFrictionPass final : public Pass<D> {
     const std::size_t n = P.owned, np = m_->planes();
     wall_.assign(np * n, Vec::Zero());
     const auto& plane_of = m_->source_planes();
+    const Real eta2 = av_.eta * av_.eta;
     // Ghost pairs are far pairs (pair_list.hpp): the owned particle comes first.
-    ctx.pairs.for_each_far([&](std::size_t k, const Pair<D>& pr) {
+    ctx.pairs.for_each_far([&](std::size_t, const Pair<D>& pr) {
       const std::size_t i = pr.i, j = pr.j;
       if (i >= n && j >= n) return;
       if (i < n && j < n) return;
       const std::size_t own = i < n ? i : j, ghost = i < n ? j : i;
       const Real sign = i < n ? 1.0 : -1.0;  // force on pr.i is +m_i m_j f, on pr.j it is -
       const std::size_t pl = static_cast<std::size_t>(plane_of[ghost - n]);
-      wall_[pl * n + own] += (sign * P.m[i] * P.m[j]) * ctx.pair_force[k];
+      const Vec g = pr.F * pr.xij;
+      const PairForce<D> pf =
+          pair_force<D, AV, ArtStress, Switch, Volume>(P, ctx.stress_weight, P.v, pr, g, av_, asw_, eta2);
+      wall_[pl * n + own] += (sign * P.m[i] * P.m[j]) * pf.f;
     });
     const Real tau = ctx.dt;
     for (std::size_t i = 0; i < n; ++i) P.friction_power[i] = 0.0;
@@ -100,6 +107,8 @@ class WallFrictionPass final : public Pass<D> {
 
  private:
   std::shared_ptr<const MirrorGhosts<D>> m_;
+  ViscosityParams av_;
+  ArtificialStressWeight<D> asw_;
   std::vector<Vec> wall_;
 };
 

@@ -25,7 +25,8 @@ struct Block {
   Particles<D> P;
   PairList<D> pairs;
   std::vector<unsigned char> active, closed;
-  std::vector<Vec> bf, bpf, pf, pfs;
+  std::vector<Vec> bf, bpf;
+  std::vector<Mat> sw;
   std::unique_ptr<StepContext<D>> ctx;
 
   // n^D particles at spacing dx, h = 1.3 dx, v = A x; jitter moves them
@@ -49,7 +50,7 @@ struct Block {
       P.h[k] = 1.3 * dx;
     }
     pairs.template build<CubicSpline<D>>(P.x, P.h, P.owned);
-    ctx = std::make_unique<StepContext<D>>(StepContext<D>{P, pairs, active, bf, bpf, closed, pf, pfs, 0.0});
+    ctx = std::make_unique<StepContext<D>>(StepContext<D>{P, pairs, active, bf, bpf, closed, sw, 0.0});
   }
   // worst relative error |L_i - A| / |A| over the particles
   Real worst(const Mat& A) const {
