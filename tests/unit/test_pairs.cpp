@@ -60,7 +60,11 @@ void compare(const std::vector<Vec<D>>& x, const std::vector<double>& h, std::si
     if (it == ref.end()) { ++missing; continue; }
     const double wscale = CubicSpline<D>::W(0.0, 0.5 * (h[p.i] + h[p.j]));
     if (std::abs(p.W - it->second.W) > 1e-13 * wscale) ++bad_value;
-    if (std::abs(p.F - it->second.F) > 1e-13 * std::abs(it->second.F) + 1e-300) ++bad_value;
+    // F against its natural scale W(0)/h^2 too: near the support edge F -> 0,
+    // and 1 - q/2 there takes the rounding of q with a large relative weight
+    const double hij = 0.5 * (h[p.i] + h[p.j]);
+    const double fscale = wscale / (hij * hij);
+    if (std::abs(p.F - it->second.F) > 1e-13 * (std::abs(it->second.F) + fscale)) ++bad_value;
     if ((p.xij - (x[p.i] - x[p.j])).norm() > 0) ++bad_xij;
   }
   long dup = 0;
