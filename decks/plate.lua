@@ -7,6 +7,8 @@
 --   sphlua decks/plate.lua                      AV + correction, dx = 2 mm
 --   sphlua decks/plate.lua correction=off dx=0.001
 --   sphlua decks/plate.lua periods=1 --progress
+--   sphlua decks/plate.lua gradient_correction=true clamp=fixed    the accurate recipe
+--       (period -0.7 % at dx = 2 mm, +2.4 % at 1 mm; PySPH's input: +8.7 / +10 %)
 --
 -- The particle set reproduces PySPH's: lattice points at -L/4 + k dx along
 -- the plate and -H/2 + k dx across it (both ends included, so the plate is

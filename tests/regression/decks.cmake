@@ -67,6 +67,18 @@ sphlua_deck_check("deck: plate gradient correction brings the period within 5 %"
   P=${ROUT}/plate/summary.json G=${ROUT}/plate_gc/summary.json
     "G.periods_measured >= 1" "abs(G.period_err) < 0.05" "G.period_err < P.period_err - 0.05")
 
+# P2's accurate recipe at dx = 2 mm: the gradient correction plus a rigid
+# clamp (clamp=fixed holds the root L/4 instead of leaving it free between the
+# fixed layers, where it rotates through its kernel coupling: +4 % of period).
+# Measured -0.7 % (2.2 periods) and -0.67 % (1.1); at dx = 1 mm +2.4 %
+# (README). With either ingredient alone the error is +3.6 % / +4.5 %, so
+# the 3 % bound tells them apart. (At dx = 4 mm the rigid root's corner
+# hinges the plate: use clamp=fixed at dx <= 2 mm.)
+sphlua_deck_run("deck: plate, gradient correction and rigid clamp (dx 2 mm)" plate_gcf ${PLATE} dx=0.002 periods=1.1 snapshots=1 gradient_correction=true clamp=fixed)
+sphlua_deck_check("deck: plate period within 3 % at dx 2 mm" "plate_gcf"
+  G=${ROUT}/plate_gcf/summary.json
+    "G.periods_measured >= 1" "abs(G.period_err) < 0.03" "abs(G.amplitude_first_m / 0.1154 - 1) < 0.1")
+
 # P3, coarse (dx = 1 mm): with artificial stress the rings stay whole through
 # the impact and rebound; without it the same check must see them break up.
 set(RINGS ${PROJECT_SOURCE_DIR}/decks/rings.lua)
