@@ -87,13 +87,10 @@ double relative_difference(const State& a, const State& b) {
   return worst;
 }
 
-}  // namespace
-
-TEST_CASE("threads: 1 and 2 threads agree to round-off, two 2-thread runs bitwise", "[threads]") {
-  if (!threads_available()) { WARN("built without OpenMP: nothing to compare"); return; }
-  const State one = run_with(1), two = run_with(2), again = run_with(2);
+// 1 against 2 threads to round-off, two 2-thread runs bitwise, on a state
+// where the discs have met (one still equal to the start would pass trivially)
+void check_agreement(const State& one, const State& two, const State& again) {
   REQUIRE(one.particles > 2000);  // enough for the loops to be split
-  // the discs have met: a state still equal to the start would pass trivially
   double emax = 0;
   for (double v : one.fields[5]) emax = std::max(emax, std::abs(v));
   INFO("max |e| = " << emax);
@@ -103,20 +100,21 @@ TEST_CASE("threads: 1 and 2 threads agree to round-off, two 2-thread runs bitwis
   for (std::size_t f = 0; f < two.fields.size(); ++f) CHECK(two.fields[f] == again.fields[f]);
 }
 
+}  // namespace
+
+TEST_CASE("threads: 1 and 2 threads agree to round-off, two 2-thread runs bitwise", "[threads]") {
+  if (!threads_available()) { WARN("built without OpenMP: nothing to compare"); return; }
+  const State one = run_with(1), two = run_with(2), again = run_with(2);
+  check_agreement(one, two, again);
+}
+
 // The predictor-corrector's own loops (predictor, corrector, the saved
 // state) are threaded too, and so is the guards' scan after each step.
 TEST_CASE("threads: the predictor-corrector, 1 and 2 threads agree to round-off, two 2-thread runs bitwise", "[threads]") {
   if (!threads_available()) { WARN("built without OpenMP: nothing to compare"); return; }
   const auto pc = IntegratorKind::PredictorCorrector;
   const State one = run_with(1, 0.2, pc, 40), two = run_with(2, 0.2, pc, 40), again = run_with(2, 0.2, pc, 40);
-  REQUIRE(one.particles > 2000);
-  double emax = 0;
-  for (double v : one.fields[5]) emax = std::max(emax, std::abs(v));
-  INFO("max |e| = " << emax);
-  REQUIRE(emax > 1.0);
-  CHECK(relative_difference(one, two) < 1e-12);
-  REQUIRE(two.fields.size() == again.fields.size());
-  for (std::size_t f = 0; f < two.fields.size(); ++f) CHECK(two.fields[f] == again.fields[f]);
+  check_agreement(one, two, again);
 }
 
 TEST_CASE("neighbours: the Verlet list gives the state of a fresh search every step", "[threads][pairs]") {
