@@ -51,6 +51,14 @@ struct Effect {
 
 TEST_CASE("pipeline: a disabled effect has no pass and no field", "[pipeline]") {
   auto elastic = [](SceneSpec& s) { s.materials[0].strength.kind = StrengthKind::Elastic; s.materials[0].strength.mu = 1e9; };
+  auto wall = [](double friction) {  // a wall below the blocks
+    PlaneSpec p;
+    p.name = "wall";
+    p.normal = {0, 1, 0};
+    p.point = {0, -1e-3, 0};
+    p.friction = friction;
+    return p;
+  };
   const std::vector<Effect> effects = {
       {"strength", elastic, {"strength[m]"}, {"S", "L", "eps_p"}},
       {"viscosity", [](SceneSpec& s) { s.viscosity.enabled = true; }, {}, {"a_av", "de_av", "mu_max"}},
@@ -63,24 +71,9 @@ TEST_CASE("pipeline: a disabled effect has no pass and no field", "[pipeline]") 
       {"av switch",
        [](SceneSpec& s) { s.viscosity.enabled = true; s.viscosity.av_switch = AvSwitch::MorrisMonaghan; },
        {"av_switch"}, {"alpha_av"}},
-      {"plane",
-       [](SceneSpec& s) {
-         PlaneSpec p;
-         p.name = "wall";
-         p.normal = {0, 1, 0};
-         p.point = {0, -1e-3, 0};
-         s.planes = {p};
-       },
+      {"plane", [&](SceneSpec& s) { s.planes = {wall(0.0)}; },
        {"mirror_ghosts", "mirror_sync_velocity", "mirror_sync_state"}, {}},
-      {"wall friction",
-       [](SceneSpec& s) {
-         PlaneSpec p;
-         p.name = "wall";
-         p.normal = {0, 1, 0};
-         p.point = {0, -1e-3, 0};
-         p.friction = 0.3;
-         s.planes = {p};
-       },
+      {"wall friction", [&](SceneSpec& s) { s.planes = {wall(0.3)}; },
        {"mirror_ghosts", "wall_friction"}, {"friction_power"}},
       {"gradient correction", [&](SceneSpec& s) { elastic(s); s.gradient_correction = true; }, {"gradient_correction"}, {}},
       {"plane stress", [&](SceneSpec& s) { elastic(s); s.planar = Planar::Stress; }, {"strength[m]"}, {"thickness"}},
