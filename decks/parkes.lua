@@ -29,7 +29,7 @@ local p = sph.params{
   integrator = "leapfrog",   -- | "predictor-corrector"
   av = true, alpha = 1.0, beta = 1.0,
   correction = "shaw-reid", lambda = 1.0, form = "paper",
-  switch = "none",
+  switch = "none",           -- | "morris-monaghan" | "balsara" (AV off in shear and rotation)
   continuity = "volume",
   gradient_correction = false,  -- Randles-Libersky correction of the velocity gradient
   cfl = 0.3,

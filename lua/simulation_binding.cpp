@@ -59,7 +59,8 @@ void read_effects(OptionReader& opt, SceneSpec& sc) {
     sc.viscosity.beta = t.number("beta", sc.viscosity.beta, Range::non_negative());
     sc.viscosity.eta = t.number("eta", sc.viscosity.eta, Range::positive());
     sc.viscosity.av_switch = t.choice<AvSwitch>("switch", {{"none", AvSwitch::None},
-                                                           {"morris-monaghan", AvSwitch::MorrisMonaghan}})
+                                                           {"morris-monaghan", AvSwitch::MorrisMonaghan},
+                                                           {"balsara", AvSwitch::Balsara}})
                                  .value_or(AvSwitch::None);
     sc.viscosity.alpha_min = t.number("alpha_min", sc.viscosity.alpha_min, Range::non_negative());
     sc.viscosity.decay = t.number("decay", sc.viscosity.decay, Range::positive());

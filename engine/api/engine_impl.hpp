@@ -27,6 +27,7 @@
 #include "parallel/threads.hpp"
 #include "physics/artificial_stress.hpp"
 #include "physics/av_switch_pass.hpp"
+#include "physics/balsara_pass.hpp"
 #include "physics/body_force_pass.hpp"
 #include "physics/constitutive_pass.hpp"
 #include "physics/continuity_pass.hpp"
@@ -95,7 +96,10 @@ void Engine<D>::build_particles() {
   fs.correction = fs.viscosity && scene_.correction.kind != CorrectionKind::Off;
   fs.artificial_stress = scene_.artificial_stress.enabled;
   fs.xsph = scene_.xsph.enabled;
-  fs.av_switch = fs.viscosity && scene_.viscosity.av_switch == AvSwitch::MorrisMonaghan;
+  // both switches give each particle its own alpha (alpha_av)
+  fs.av_switch = fs.viscosity && scene_.viscosity.av_switch != AvSwitch::None;
+  if (fs.av_switch && !(scene_.viscosity.alpha > 0))
+    throw SceneError("switch", "an AV switch scales alpha (and beta with it): it needs viscosity alpha > 0");
   fs.work_velocity = fs.viscosity && scene_.integrator == IntegratorKind::Leapfrog;
   if (fs.artificial_stress && !fs.strength)
     throw SceneError("artificial_stress", "artificial stress acts on the stress tensor: it needs a material with strength");
@@ -229,7 +233,11 @@ void Engine<D>::build_pipeline_with() {
   if (art) pipe_.add(std::make_unique<ArtificialStressPass<D>>(scene_.artificial_stress.eps));
   if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::State));
   const bool sw = P_.fields.av_switch;
-  if (sw) pipe_.add(std::make_unique<AvSwitchPass<D>>(scene_.viscosity.alpha_min, scene_.viscosity.alpha, scene_.viscosity.decay));
+  if (sw && scene_.viscosity.av_switch == AvSwitch::MorrisMonaghan)
+    pipe_.add(std::make_unique<AvSwitchPass<D>>(scene_.viscosity.alpha_min, scene_.viscosity.alpha, scene_.viscosity.decay));
+  if (sw && scene_.viscosity.av_switch == AvSwitch::Balsara)
+    pipe_.add(dispatch_bools([&]<bool S>() -> PassPtr { return std::make_unique<BalsaraPass<D, S>>(scene_.viscosity.alpha); },
+                             strength));
   pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool M, bool W, bool V>() -> PassPtr {
     if constexpr ((R && !S) || (C && !M) || (W && !A) || (V && !M)) return nullptr;
     else return std::make_unique<MomentumPass<D, A, S, R, C, M, W, V>>(vp, asw);
@@ -314,7 +322,8 @@ std::string Engine<D>::describe() const {
   if (scene_.viscosity.enabled) {
     o << "Monaghan, alpha " << scene_.viscosity.alpha << ", beta " << scene_.viscosity.beta << ", eta "
       << scene_.viscosity.eta;
-    if (P_.fields.av_switch)
+    if (P_.fields.av_switch && scene_.viscosity.av_switch == AvSwitch::Balsara) o << ", Balsara switch";
+    else if (P_.fields.av_switch)
       o << ", Morris-Monaghan switch (alpha_min " << scene_.viscosity.alpha_min << ", decay " << scene_.viscosity.decay << ")";
     o << "\n";
   }

@@ -57,8 +57,9 @@ enum class KernelKind { CubicSpline, WendlandC2 };
 
 // Time-dependent AV switch (Morris & Monaghan 1997): each particle carries
 // its own alpha_i, driven up by compression and decaying to alpha_min
-// elsewhere, over tau = h / (decay c).
-enum class AvSwitch { None, MorrisMonaghan };
+// elsewhere, over tau = h / (decay c). Balsara (1995): alpha_i = alpha f_i,
+// f_i = |div v| / (|div v| + |curl v| + 1e-4 c/h), off in shear and rotation.
+enum class AvSwitch { None, MorrisMonaghan, Balsara };
 
 struct ViscositySpec {
   bool enabled = true;

@@ -121,6 +121,8 @@ class MirrorGhosts {
       P.rho[k] = P.rho[i]; P.p[k] = P.p[i]; P.c[k] = P.c[i]; P.e[k] = P.e[i];
       if (P.fields.strength) P.S[k] = pl.M3 * P.S[i] * pl.M3;
       if (P.fields.artificial_stress) P.R[k] = pl.M * P.R[i] * pl.M;
+      // the AV switches set alpha in the constitutive stage, before this sync
+      if (P.fields.av_switch) P.alpha_av[k] = P.alpha_av[i];
     }
   }
 
@@ -169,7 +171,7 @@ class MirrorPass final : public Pass<D> {
       case MirrorHook::Rebuild:
         return std::to_string(m_->planes()) + " rigid plane(s): reflect crossings, rebuild mirror ghosts";
       case MirrorHook::Velocity: return "ghost velocities from their sources";
-      case MirrorHook::State: return "ghost rho, p, c, e, S from their sources";
+      case MirrorHook::State: return "ghost rho, p, c, e, S (R, alpha_av) from their sources";
       case MirrorHook::Viscosity: return "ghost AV accelerations from their sources";
     }
     return "";

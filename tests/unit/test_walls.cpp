@@ -18,12 +18,20 @@ double max_rel_diff(const std::vector<double>& a, const std::vector<double>& b, 
 }  // namespace
 
 TEST_CASE("walls: a rod on a free-slip plane mirrors the two-rod continuum", "[walls]") {
-  for (bool av : {false, true}) {
+  // AV off, constant AV, and each AV switch: a switch's per-particle alpha
+  // must reach the ghosts too (before, they kept alpha = 0 and the wall's
+  // pairs had half the viscosity)
+  struct Case { bool av; AvSwitch sw; };
+  for (const Case c : {Case{false, AvSwitch::None}, Case{true, AvSwitch::None}, Case{true, AvSwitch::MorrisMonaghan},
+                       Case{true, AvSwitch::Balsara}}) {
+    const bool av = c.av;
+    const AvSwitch sw = c.sw;
     RodsOptions o;
     o.n = 100;
     o.av = av;
     o.contact = ContactMode::Continuum;
     SceneSpec two = rods_scene(o);
+    two.viscosity.av_switch = sw;
     two.dt = 2e-8;
     SceneSpec wall = two;
     wall.bodies.pop_back();
@@ -34,10 +42,14 @@ TEST_CASE("walls: a rod on a free-slip plane mirrors the two-rod continuum", "[w
     const Selection left{0, 0, -1};
     auto& sa = a->state();
     auto& sb = b->state();
-    INFO("AV " << av);
-    CHECK(max_rel_diff(sa.values("x", left), sb.values("x", left), o.L) < 1e-12);
-    CHECK(max_rel_diff(sa.values("vx", left), sb.values("vx", left), o.v0) < 1e-9);
-    CHECK(max_rel_diff(sa.values("rho", left), sb.values("rho", left), o.rho0) < 1e-12);
+    INFO("AV " << av << ", switch " << static_cast<int>(sw));
+    // Balsara's alpha follows each step's div v, particle noise included,
+    // and so amplifies the round-off of the two scenes' different summation
+    // orders (measured 4e-8 in vx); half-AV wall pairs would differ by 1e-2
+    const double loose = sw == AvSwitch::Balsara ? 1e3 : 1.0;
+    CHECK(max_rel_diff(sa.values("x", left), sb.values("x", left), o.L) < 1e-12 * loose);
+    CHECK(max_rel_diff(sa.values("vx", left), sb.values("vx", left), o.v0) < 1e-9 * loose);
+    CHECK(max_rel_diff(sa.values("rho", left), sb.values("rho", left), o.rho0) < 1e-12 * loose);
     // and the wall really stops the rod: the half next to it is near rest
     // under the plateau stress -rho0 c0 v0
     const Selection near{0, o.n / 2, o.n / 2};
