@@ -65,7 +65,8 @@ local disc = sim:body{ name = "projectile", material = steel, dx = dx,
   velocity = { p.v0, 0 } }
 
 local E0, dt0
-local worst = { speed = 0, drift = 0, dt = 1 }
+local worst = { speed = 0, drift = 0, dt = 1, fast = 0, fast_mass = 0 }
+local M = nil
 local violation
 sim:on_step{ every = 5, function(s)
   local E = s:total_energy()
@@ -81,6 +82,14 @@ sim:on_step{ every = 5, function(s)
   s:record("max_speed_ratio", speed)
   s:record("dt_ratio", dtr)
   s:record("projectile_velocity", s:momentum(disc)[1] / (s:sum("m", disc)))
+  if speed > 2 then
+    -- how much is that fast: a jet of a few particles or a spray of material
+    M = M or s:sum("m")
+    local v, m, n, mf = s:values("speed"), s:values("m"), 0, 0
+    for i = 1, #v do if v[i] > 2 * p.v0 then n, mf = n + 1, mf + m[i] end end
+    if n > worst.fast then worst.fast, worst.t_fast = n, s.time end
+    worst.fast_mass = math.max(worst.fast_mass, mf / M)
+  end
   if not violation then
     if speed > 2 then violation = "a particle faster than 2 v0"
     elseif dtr < 1e-3 then violation = "dt below 1e-3 of the first" end
@@ -95,6 +104,9 @@ local vres = final:momentum(disc)[1] / final:sum("m", disc)
 sim:report("max_speed_ratio", worst.speed)
 sim:report("energy_drift_max", worst.drift)
 sim:report("dt_ratio_min", worst.dt)
+sim:report("fast_particles_max", worst.fast)      -- most particles above 2 v0 at once
+sim:report("fast_mass_fraction_max", worst.fast_mass)
+if worst.t_fast then sim:report("fast_particles_time_us", worst.t_fast * 1e6) end
 sim:report("stable", (violation == nil and worst.drift < 0.05) and 1 or 0)
 sim:report("residual_velocity_ratio", vres / p.v0)
 -- the projectile's deepest point past the plate's front face (x = 0)
