@@ -55,6 +55,7 @@ class Engine final : public Simulation, private StepView {
   std::vector<double> values(const std::string& field, const Selection& sel) const override;
   long particle_count(int body) const override;
   long detached_particles(int body, double link) const override;
+  std::vector<std::pair<long, long>> cut_contact_pairs() const override;
   int body_index(const std::string& name) const override;
   void record(const std::string& name, double value) override;
   void stop(const std::string& reason) override { stop_reason_ = reason; }
@@ -87,6 +88,7 @@ class Engine final : public Simulation, private StepView {
   std::vector<typename Dim<D>::Mat> stress_weight_;  // scratch of the work and momentum passes
   std::vector<Vec> body_pair_force_;
   std::vector<unsigned char> contact_closed_;
+  CutPairs cut_pairs_;  // inter-body pairs the contact has cut (pass.hpp)
   std::vector<std::size_t> body_begin_;  // particles of body b: [body_begin_[b], body_begin_[b+1])
   Pipeline<D> pipe_;
   std::variant<Leapfrog<D>, PredictorCorrector<D>> integrator_;

@@ -186,6 +186,14 @@ void Engine<D>::save_state(CheckpointWriter& w) const {
   ckpt::put(w, "body_force", body_force_);
   ckpt::put(w, "body_pair_force", body_pair_force_);
   w.array("contact_closed", contact_closed_);
+  {
+    std::vector<std::int32_t> ci, cj;
+    std::vector<Real> cr2;
+    for (const auto& [key, r2] : cut_pairs_) { ci.push_back(key.first); cj.push_back(key.second); cr2.push_back(r2); }
+    w.array("contact.cut_i", ci);
+    w.array("contact.cut_j", cj);
+    w.array("contact.cut_r2", cr2);
+  }
   if (mirror_) {
     w.array("mirror.src", mirror_->sources());
     w.array("mirror.plane", mirror_->source_planes());
@@ -320,6 +328,18 @@ void Engine<D>::load_state(const CheckpointReader& r) {
   ckpt::get(r, "body_force", body_force_, static_cast<std::size_t>(nb));
   ckpt::get(r, "body_pair_force", body_pair_force_, static_cast<std::size_t>(nb * nb));
   contact_closed_ = r.array<unsigned char>("contact_closed", nb * nb);
+  {
+    const auto ci = r.array<std::int32_t>("contact.cut_i");
+    const auto cj = r.array<std::int32_t>("contact.cut_j", static_cast<long long>(ci.size()));
+    const auto cr2 = r.array<Real>("contact.cut_r2", static_cast<long long>(ci.size()));
+    cut_pairs_.clear();
+    for (std::size_t q = 0; q < ci.size(); ++q) {
+      need(ci[q] >= 0 && ci[q] < cj[q] && static_cast<std::size_t>(cj[q]) < P_.owned &&
+               P_.body[ci[q]] != P_.body[cj[q]] && cr2[q] >= 0,
+           "cut contact pair out of range");
+      cut_pairs_.emplace(std::pair<int, int>{ci[q], cj[q]}, cr2[q]);
+    }
+  }
   if (mirror_) {
     auto src = r.array<int>("mirror.src", static_cast<long long>(n - P_.owned));
     auto plane = r.array<int>("mirror.plane", static_cast<long long>(n - P_.owned));

@@ -75,6 +75,7 @@ Engine<D>::Engine(SceneSpec scene) : scene_(std::move(scene)) {
   contact_closed_.assign(nb * nb, 0);
   ctx_ = std::make_unique<StepContext<D>>(StepContext<D>{P_, pairs_, active_, body_force_, body_pair_force_, contact_closed_, stress_weight_, 0.0});
   ctx_->bodies = nb;
+  ctx_->cut_pairs = &cut_pairs_;
   getters_ = scalar_fields(P_);
   for (const auto& f : scene_.output.fields)
     if (!getters_.count(f) && f != "x" && f != "v" && f != "a" && f != "S" && f != "a_av")
@@ -767,6 +768,14 @@ long Engine<D>::detached_particles(int body, double link) const {
   long largest = 0;
   for (const auto& [root, n] : size) largest = std::max(largest, n);
   return static_cast<long>(parent.size()) - largest;
+}
+
+template <int D>
+std::vector<std::pair<long, long>> Engine<D>::cut_contact_pairs() const {
+  std::vector<std::pair<long, long>> out;
+  out.reserve(cut_pairs_.size());
+  for (const auto& [key, r2] : cut_pairs_) out.emplace_back(key.first, key.second);
+  return out;
 }
 
 template <int D>

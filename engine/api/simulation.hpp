@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "api/scene.hpp"
@@ -77,6 +78,10 @@ class StepView {
   // particles closer than `link` lattice spacings: 0 while the body is in
   // one piece; a fragmenting body (tensile instability, fracture) shows it.
   virtual long detached_particles(int body, double link = 2.0) const = 0;
+  // The pairs of particles (i < j) of two bodies in contact that the
+  // compression-only contact has cut: they do not interact (last force
+  // evaluation; physics/continuity_pass.hpp). Empty without that contact.
+  virtual std::vector<std::pair<long, long>> cut_contact_pairs() const = 0;
   virtual int body_index(const std::string& name) const = 0;  // throws SceneError if unknown
   // Appends to the time series `name` (time = the current time).
   virtual void record(const std::string& name, double value) = 0;

@@ -106,16 +106,54 @@ class ContinuityPass final : public Pass<D> {
       if (pr.xij.squaredNorm() > touch * touch) return;
       if ((P.v[pr.i] - P.v[pr.j]).dot(pr.xij) < 0) ctx.contact_closed[a * nb + b] = ctx.contact_closed[b * nb + a] = 1;
     });
+    // Within a closed contact, pair by pair: a pair that pulls (its stress
+    // term is tensile along the pair) while receding is cut, and so is every
+    // pair of an open contact. A cut pair stays cut until it is back as close
+    // as when it was cut: in continuity, a pair's contributions over an
+    // active stretch add up to m_j (W at its end - W at its start), so
+    // rejoining only at or inside the cutting distance keeps their sum over
+    // any number of cuts below one W, where a rule that rejoins on approach
+    // at any distance gains W(cut) - W(rejoin) per flicker (the ratchet
+    // above). Pairs with a mirror ghost follow the body rule alone.
+    CutPairs& cut = ctx.cut_pairs ? *ctx.cut_pairs : own_cut_;
+    next_cut_.clear();
     ctx.active.assign(ctx.pairs.slots(), 0);  // indexed by pair slot; the slots of no pair stay 0
-    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) { ctx.active[k] = P.body[pr.i] == P.body[pr.j]; });
+    ctx.pairs.for_each_far([&](std::size_t k, const Pair<D>& pr) {  // serial: the map is shared
       const int a = P.body[pr.i], b = P.body[pr.j];
-      ctx.active[k] = a == b || ctx.contact_closed[a * nb + b];
+      if (a == b) return;
+      const bool closed = ctx.contact_closed[a * nb + b];
+      if (static_cast<std::size_t>(pr.j) >= P.owned) { ctx.active[k] = closed; return; }
+      const std::pair<int, int> key{std::min(pr.i, pr.j), std::max(pr.i, pr.j)};
+      const Real r2 = pr.xij.squaredNorm();
+      const auto it = cut.find(key);
+      bool on;
+      if (it != cut.end()) {
+        on = closed && r2 <= it->second;
+        if (!on) next_cut_.emplace(key, it->second);
+      } else {
+        on = closed && !(receding(P, pr) && pulls(P, pr));
+        if (!on) next_cut_.emplace(key, r2);
+      }
+      ctx.active[k] = on;
     });
+    cut.swap(next_cut_);  // pairs that left the support are forgotten
+  }
+  static bool receding(const Particles<D>& P, const Pair<D>& pr) {
+    return (P.v[pr.i] - P.v[pr.j]).dot(pr.xij) > 0;
+  }
+  // The pair's stress force pulls i towards j: x_ij . (w_i + w_j) . x_ij > 0
+  // with w the momentum equation's stress weight (grad_i W = F x_ij, F < 0).
+  static bool pulls(const Particles<D>& P, const Pair<D>& pr) {
+    using Mat = typename Dim<D>::Mat;
+    const Mat w = stress_weight<D, Strength, Volume>(P, pr.i) + stress_weight<D, Strength, Volume>(P, pr.j);
+    return pr.xij.dot(w * pr.xij) > 0;
   }
 
   Real hdx_;
   std::vector<typename Dim<D>::Vec> centroid_;
   std::vector<Real> mass_;
+  CutPairs own_cut_, next_cut_;
 };
 
 }  // namespace sphlua

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/types.hpp"
@@ -28,6 +29,13 @@ inline const char* stage_name(Stage s) {
   return "?";
 }
 
+// The pairs between two bodies that compression-only contact has cut, keyed
+// by their particles (i < j, both owned: pair slots change at every
+// neighbour rebuild, particle indices do not), each with its squared
+// distance when cut: a cut pair rejoins only once back as close
+// (continuity_pass.hpp). Few entries: only pairs at an interface.
+using CutPairs = std::map<std::pair<int, int>, Real>;
+
 template <int D>
 struct StepContext {
   using Vec = typename Dim<D>::Vec;
@@ -47,6 +55,9 @@ struct StepContext {
   const std::vector<Mat3>* S_base = nullptr;
   const std::vector<Real>* eps_p_base = nullptr;
   const std::vector<Real>* alpha_base = nullptr;
+  // Contact state that outlives the pair list (engine-owned, checkpointed);
+  // null: the continuity pass keeps its own.
+  CutPairs* cut_pairs = nullptr;
 };
 
 template <int D>

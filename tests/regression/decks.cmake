@@ -79,25 +79,24 @@ sphlua_deck_check("deck: plate period within 3 % at dx 2 mm" "plate_gcf"
   G=${ROUT}/plate_gcf/summary.json
     "G.periods_measured >= 1" "abs(G.period_err) < 0.03" "abs(G.amplitude_first_m / 0.1154 - 1) < 0.1")
 
-# P3, coarse (dx = 1 mm): with artificial stress the rings stay whole through
-# the impact and rebound; without it the same check must see them break up.
+# P3, coarse (dx = 1 mm), the benchmark's artificial stress eps = 0.3, to
+# 4e-4 s: the rings bounce, separate (measured at 337 us; PySPH 301 us) and
+# stay whole (no particle more than 2 dx from its ring); without artificial
+# stress the same check must see them break up. Before the contact cut
+# tensile receding pairs one by one (continuity_pass.hpp), two particles at
+# the contact patch's edges stayed glued to the other ring during the rebound
+# (torn off at 292 us) and the rings separated only at 410 us.
 set(RINGS ${PROJECT_SOURCE_DIR}/decks/rings.lua)
-sphlua_deck_run("deck: rings with artificial stress" rings_as ${RINGS} dx=0.001 t_end=2.5e-4 snapshots=2)
+sphlua_deck_run("deck: rings with artificial stress" rings_as ${RINGS} dx=0.001 t_end=4e-4 snapshots=1)
 sphlua_deck_run("deck: rings without artificial stress" rings_noas ${RINGS} dx=0.001 t_end=2.5e-4 snapshots=2 artificial_stress=0)
 sphlua_deck_check("deck: rings stay whole only with artificial stress" "rings_as;rings_noas"
   AS=${ROUT}/rings_as/summary.json NO=${ROUT}/rings_noas/summary.json
     "AS.stable == 1" "AS.max_detached_particles == 0" "NO.stable == 0" "NO.max_detached_particles > 100"
     "abs(AS.ke_initial / 124.5 - 1) < 0.01")
-# ... and, run on to 4.5e-4 s, they separate (measured at 410 us). Before the
-# contact re-closed only on approach, the released rings re-closed at once at
-# touching distance and stayed stuck to 5e-4 s. Two particles at the contact
-# patch's edges are still torn off during the rebound (issue 3 open): the
-# bound records that, it does not excuse it.
-sphlua_deck_run("deck: rings separate after the bounce" rings_sep ${RINGS} dx=0.001 t_end=4.5e-4 snapshots=1)
-sphlua_deck_check("deck: rings separation time and kinetic energy" "rings_sep"
-  S=${ROUT}/rings_sep/summary.json
-    "S.separated == 1" "3e-4 < S.separation_time_s < 4.5e-4" "S.max_detached_particles <= 2"
-    "0.3 < S.ke_recovery < 0.7" "S.energy_drift_max < 1e-4")
+sphlua_deck_check("deck: rings separate after the bounce, whole" "rings_as"
+  S=${ROUT}/rings_as/summary.json
+    "S.separated == 1" "3e-4 < S.separation_time_s < 3.7e-4" "S.max_detached_particles == 0"
+    "0.4 < S.ke_recovery < 0.7" "S.energy_drift_max < 1e-4")
 
 # P5, coarse (dx = 0.8 mm, 2,080 particles, ~3,000 steps): the copper bar
 # comes to rest with a final length within 5 % of the literature's 21.4 mm

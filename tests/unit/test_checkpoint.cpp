@@ -89,6 +89,9 @@ TEST_CASE("checkpoint: a restored run continues bitwise as the uninterrupted one
   resumed->set_checkpoints(every_step());
   resumed->restore(ckpt(a.path, k).string(), {"deckhash", "v0=300\n"});
   CHECK(resumed->state().step() == k);
+  // the contact has cut pairs at the restart (rejoining depends on them), and
+  // the restored run has them
+  CHECK(!resumed->state().cut_contact_pairs().empty());
   resumed->advance(m - k);
   REQUIRE(fs::exists(ckpt(b.path, m)));
   CHECK(slurp(ckpt(b.path, m)) == slurp(ckpt(a.path, m)));

@@ -4,7 +4,10 @@
 // (angular momentum).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "api/simulation.hpp"
@@ -92,7 +95,8 @@ SceneSpec discs_scene(const DiscsOptions& o) {
 //   <a_av>_i = sum_j (m_j/rho_j) a_av_j W_ij, j = i included with W(0, h_i)
 // The engine's pair pass uses the half-step velocity, v^{n+1} - dt/2 a^{n+1}
 // (dt the step just taken). All pairs take part: with several bodies, call
-// this only while the contact is closed.
+// this only while the contact is closed; the pairs it has cut one by one
+// (StepView::cut_contact_pairs) are left out.
 struct RefOptions {
   bool strength = false, av = false, correction = false;
   double dt = 0;  // the step that led to this state
@@ -131,10 +135,13 @@ RefMismatch reference_mismatch(StepView& v, const RefOptions& o) {
     for (std::size_t i = 0; i < n; ++i) sm_eng[i] = {a1[i], a2[i]};
   }
   std::vector<V2> a(n, V2::Zero()), aav(n, V2::Zero()), sm(n, V2::Zero());
+  const auto cut_list = v.cut_contact_pairs();
+  const std::set<std::pair<long, long>> cut(cut_list.begin(), cut_list.end());
   const double eta2 = o.eta * o.eta;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) continue;
+      if (cut.count({static_cast<long>(std::min(i, j)), static_cast<long>(std::max(i, j))})) continue;
       const V2 xij = pos[i] - pos[j];
       const double r = xij.norm(), hij = 0.5 * (h[i] + h[j]);
       if (r >= 2 * hij) continue;
@@ -151,7 +158,7 @@ RefMismatch reference_mismatch(StepView& v, const RefOptions& o) {
     for (std::size_t i = 0; i < n; ++i) {
       sm[i] = m[i] / rho[i] * K::W(0.0, h[i]) * aav[i];
       for (std::size_t j = 0; j < n; ++j) {
-        if (i == j) continue;
+        if (i == j || cut.count({static_cast<long>(std::min(i, j)), static_cast<long>(std::max(i, j))})) continue;
         const double r = (pos[i] - pos[j]).norm(), hij = 0.5 * (h[i] + h[j]);
         if (r < 2 * hij) sm[i] += m[j] / rho[j] * K::W(r, hij) * aav[j];
       }
