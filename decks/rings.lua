@@ -61,7 +61,7 @@ local right = sim:body{ name = "right", material = rubber, dx = p.dx, shape = ri
   origin = { p.spacing - p.ro - half, -p.ro - half }, velocity = { -u, 0 } }
 
 -- every 10 steps: kinetic energy, contact force, fragmentation, approach speed
-local ke0, touched, separated_at, worst_detached = nil, false, nil, 0
+local ke0, touched, separated_at, worst_detached, worst_cut = nil, false, nil, 0, 0
 local E0, worst_drift, worst_dp = nil, 0, 0
 local mass_u                                 -- total mass x impact speed, the momentum scale
 sim:on_step{ every = 10, function(s)
@@ -76,6 +76,10 @@ sim:on_step{ every = 10, function(s)
   local f = math.abs(s:contact_force(left)[1])
   s:record("contact_force", f)
   if f > 0 then touched = true end
+  -- pairs the contact has cut while the rings still push on each other: the
+  -- patch's edges letting go before its centre
+  if f > 0 then worst_cut = math.max(worst_cut, s:cut_pairs()) end
+  s:record("cut_pairs", s:cut_pairs())
   local d = s:detached(left) + s:detached(right)
   s:record("detached", d)
   worst_detached = math.max(worst_detached, d)
@@ -94,6 +98,7 @@ sim:report("ke_initial", ke0)
 sim:report("ke_final", ke[#ke])
 sim:report("ke_recovery", ke[#ke] / ke0)
 sim:report("max_detached_particles", worst_detached)
+sim:report("max_cut_pairs_in_contact", worst_cut)
 sim:report("energy_drift_max", worst_drift)
 sim:report("momentum_drift_max", worst_dp)
 sim:report("stable", worst_detached == 0 and 1 or 0)

@@ -157,6 +157,13 @@ int detached(lua_State* L) {
   return 1;
 }
 
+// s:cut_pairs(): pairs of particles of two bodies in contact that the
+// compression-only contact has cut (they do not interact)
+int cut_pairs(lua_State* L) {
+  lua_pushinteger(L, static_cast<lua_Integer>(view_of(L).cut_contact_pairs().size()));
+  return 1;
+}
+
 int count(lua_State* L) {
   lua_pushinteger(L, static_cast<lua_Integer>(view_of(L).particle_count(optional_body(L))));
   return 1;
@@ -219,6 +226,7 @@ void register_step_view(lua_State* L) {
       {"values", guarded<"s:values", values>},
       {"count", guarded<"s:count", count>},
       {"detached", guarded<"s:detached", detached>},
+      {"cut_pairs", guarded<"s:cut_pairs", cut_pairs>},
       {"record", guarded<"s:record", record>},
       {"stop", guarded<"s:stop", stop>},
       {nullptr, nullptr}};

@@ -4,19 +4,30 @@
 //    where neighbours have very different masses: bonded heavy blocks, two materials)
 //   L_i        = - sum_j (m_j/rho_j) v_ij (x) grad_i W_ij        (Strength only)
 // Contact (compression-only, several bodies), decided first, per pair of
-// bodies: two bodies act as one continuum while the net force between them
-// is compressive; when it turns tensile (it pulls body a towards body b's
-// centroid) the contact opens and their particles stop interacting, in
-// momentum and in continuity alike; it closes again when two of their
-// particles come within touching distance (the lattice spacing) while
-// approaching each other. Deciding per
-// body pair rather than per particle pair matters: a per-pair rule flickers
-// with particle noise, and each flicker that drops a receding pair from the
-// continuity sum ratchets the density up (measured: rods gaining 60 % kinetic
-// energy with AV off). At release the cross-body density contributions are
-// back to about zero, since they integrate to the change of W_ij and the
-// interface has returned to its unstrained spacing.
-// Reads: x, v, m, rho, h, body, body_pair_force. Writes: drho, (L), (active, contact_closed).
+// bodies and then per pair of particles. Per pair of bodies: two bodies act
+// as one continuum while the net force between them is compressive; when it
+// turns tensile (it pulls body a towards body b's centroid) the contact
+// opens and their particles stop interacting, in momentum and in continuity
+// alike; it closes again when two of their particles come within touching
+// distance (the lattice spacing) while approaching each other. At release
+// the cross-body density contributions are back to about zero, since they
+// integrate to the change of W_ij and the interface has returned to its
+// unstrained spacing.
+// Per pair of particles, within a closed contact: a pair that pulls (its
+// stress term tensile along the pair) while receding is cut, and a cut pair
+// rejoins only once back as close as when it was cut. Without this the edges
+// of a contact patch stay bonded in tension while the patch's centre still
+// pushes: on the rings (dx 1 mm, eps 0.3) two patch-edge particles were
+// pulled out of their own ring by the other during the rebound, 30 us before
+// the body contact opened. The rejoining rule is what keeps the per-pair
+// decision from a density ratchet: an earlier per-pair rule flickered with
+// particle noise, and each flicker that drops a receding pair from the
+// continuity sum and takes it back while approaching, further out than it
+// was dropped, adds W(cut) - W(rejoin) to the density (measured then: rods
+// gaining 60 % kinetic energy with AV off). Cut pairs are kept by particle pair (i, j) across
+// neighbour rebuilds (StepContext::cut_pairs, checkpointed) until they leave
+// the support. Pairs with a mirror ghost follow the body rule alone.
+// Reads: x, v, m, rho, h, body, body_pair_force, (p, S). Writes: drho, (L), (active, contact_closed, cut_pairs).
 #pragma once
 #include "physics/stress.hpp"
 #include "parallel/pair_loop.hpp"
@@ -106,15 +117,10 @@ class ContinuityPass final : public Pass<D> {
       if (pr.xij.squaredNorm() > touch * touch) return;
       if ((P.v[pr.i] - P.v[pr.j]).dot(pr.xij) < 0) ctx.contact_closed[a * nb + b] = ctx.contact_closed[b * nb + a] = 1;
     });
-    // Within a closed contact, pair by pair: a pair that pulls (its stress
-    // term is tensile along the pair) while receding is cut, and so is every
-    // pair of an open contact. A cut pair stays cut until it is back as close
-    // as when it was cut: in continuity, a pair's contributions over an
-    // active stretch add up to m_j (W at its end - W at its start), so
-    // rejoining only at or inside the cutting distance keeps their sum over
-    // any number of cuts below one W, where a rule that rejoins on approach
-    // at any distance gains W(cut) - W(rejoin) per flicker (the ratchet
-    // above). Pairs with a mirror ghost follow the body rule alone.
+    // Within a closed contact, pair by pair (see the top): in continuity, a
+    // pair's contributions over an active stretch add up to m_j (W at its
+    // end - W at its start), so rejoining only at or inside the cutting
+    // distance keeps their sum over any number of cuts below one W.
     CutPairs& cut = ctx.cut_pairs ? *ctx.cut_pairs : own_cut_;
     next_cut_.clear();
     ctx.active.assign(ctx.pairs.slots(), 0);  // indexed by pair slot; the slots of no pair stay 0

@@ -96,7 +96,7 @@ sphlua_deck_check("deck: rings stay whole only with artificial stress" "rings_as
 sphlua_deck_check("deck: rings separate after the bounce, whole" "rings_as"
   S=${ROUT}/rings_as/summary.json
     "S.separated == 1" "3e-4 < S.separation_time_s < 3.7e-4" "S.max_detached_particles == 0"
-    "0.4 < S.ke_recovery < 0.7" "S.energy_drift_max < 1e-4")
+    "0.4 < S.ke_recovery < 0.7" "S.energy_drift_max < 1e-4" "S.max_cut_pairs_in_contact > 0")
 
 # P5, coarse (dx = 0.8 mm, 2,080 particles, ~3,000 steps): the copper bar
 # comes to rest with a final length within 5 % of the literature's 21.4 mm
