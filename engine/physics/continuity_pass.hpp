@@ -4,19 +4,30 @@
 //    where neighbours have very different masses: bonded heavy blocks, two materials)
 //   L_i        = - sum_j (m_j/rho_j) v_ij (x) grad_i W_ij        (Strength only)
 // Contact (compression-only, several bodies), decided first, per pair of
-// bodies: two bodies act as one continuum while the net force between them
-// is compressive; when it turns tensile (it pulls body a towards body b's
-// centroid) the contact opens and their particles stop interacting, in
-// momentum and in continuity alike; it closes again when two of their
-// particles come within touching distance (the lattice spacing) while
-// approaching each other. Deciding per
-// body pair rather than per particle pair matters: a per-pair rule flickers
-// with particle noise, and each flicker that drops a receding pair from the
-// continuity sum ratchets the density up (measured: rods gaining 60 % kinetic
-// energy with AV off). At release the cross-body density contributions are
-// back to about zero, since they integrate to the change of W_ij and the
-// interface has returned to its unstrained spacing.
-// Reads: x, v, m, rho, h, body, body_pair_force. Writes: drho, (L), (active, contact_closed).
+// bodies and then per pair of particles. Per pair of bodies: two bodies act
+// as one continuum while the net force between them is compressive; when it
+// turns tensile (it pulls body a towards body b's centroid) the contact
+// opens and their particles stop interacting, in momentum and in continuity
+// alike; it closes again when two of their particles come within touching
+// distance (the lattice spacing) while approaching each other. At release
+// the cross-body density contributions are back to about zero, since they
+// integrate to the change of W_ij and the interface has returned to its
+// unstrained spacing.
+// Per pair of particles, within a closed contact: a pair that pulls (its
+// stress term tensile along the pair) while receding is cut, and a cut pair
+// rejoins only once back as close as when it was cut. Without this the edges
+// of a contact patch stay bonded in tension while the patch's centre still
+// pushes: on the rings (dx 1 mm, eps 0.3) two patch-edge particles were
+// pulled out of their own ring by the other during the rebound, 30 us before
+// the body contact opened. The rejoining rule is what keeps the per-pair
+// decision from a density ratchet: an earlier per-pair rule flickered with
+// particle noise, and each flicker that drops a receding pair from the
+// continuity sum and takes it back while approaching, further out than it
+// was dropped, adds W(cut) - W(rejoin) to the density (measured then: rods
+// gaining 60 % kinetic energy with AV off). Cut pairs are kept by particle pair (i, j) across
+// neighbour rebuilds (StepContext::cut_pairs, checkpointed) until they leave
+// the support. Pairs with a mirror ghost follow the body rule alone.
+// Reads: x, v, m, rho, h, body, body_pair_force, (p, S). Writes: drho, (L), (active, contact_closed, cut_pairs).
 #pragma once
 #include "physics/stress.hpp"
 #include "parallel/pair_loop.hpp"
@@ -106,16 +117,49 @@ class ContinuityPass final : public Pass<D> {
       if (pr.xij.squaredNorm() > touch * touch) return;
       if ((P.v[pr.i] - P.v[pr.j]).dot(pr.xij) < 0) ctx.contact_closed[a * nb + b] = ctx.contact_closed[b * nb + a] = 1;
     });
+    // Within a closed contact, pair by pair (see the top): in continuity, a
+    // pair's contributions over an active stretch add up to m_j (W at its
+    // end - W at its start), so rejoining only at or inside the cutting
+    // distance keeps their sum over any number of cuts below one W.
+    CutPairs& cut = ctx.cut_pairs ? *ctx.cut_pairs : own_cut_;
+    next_cut_.clear();
     ctx.active.assign(ctx.pairs.slots(), 0);  // indexed by pair slot; the slots of no pair stay 0
-    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) { ctx.active[k] = P.body[pr.i] == P.body[pr.j]; });
+    ctx.pairs.for_each_far([&](std::size_t k, const Pair<D>& pr) {  // serial: the map is shared
       const int a = P.body[pr.i], b = P.body[pr.j];
-      ctx.active[k] = a == b || ctx.contact_closed[a * nb + b];
+      if (a == b) return;
+      const bool closed = ctx.contact_closed[a * nb + b];
+      if (static_cast<std::size_t>(pr.j) >= P.owned) { ctx.active[k] = closed; return; }
+      const std::pair<int, int> key{std::min(pr.i, pr.j), std::max(pr.i, pr.j)};
+      const Real r2 = pr.xij.squaredNorm();
+      const auto it = cut.find(key);
+      bool on;
+      if (it != cut.end()) {
+        on = closed && r2 <= it->second;
+        if (!on) next_cut_.emplace(key, it->second);
+      } else {
+        on = closed && !(receding(P, pr) && pulls(P, pr));
+        if (!on) next_cut_.emplace(key, r2);
+      }
+      ctx.active[k] = on;
     });
+    cut.swap(next_cut_);  // pairs that left the support are forgotten
+  }
+  static bool receding(const Particles<D>& P, const Pair<D>& pr) {
+    return (P.v[pr.i] - P.v[pr.j]).dot(pr.xij) > 0;
+  }
+  // The pair's stress force pulls i towards j: x_ij . (w_i + w_j) . x_ij > 0
+  // with w the momentum equation's stress weight (grad_i W = F x_ij, F < 0).
+  static bool pulls(const Particles<D>& P, const Pair<D>& pr) {
+    using Mat = typename Dim<D>::Mat;
+    const Mat w = stress_weight<D, Strength, Volume>(P, pr.i) + stress_weight<D, Strength, Volume>(P, pr.j);
+    return pr.xij.dot(w * pr.xij) > 0;
   }
 
   Real hdx_;
   std::vector<typename Dim<D>::Vec> centroid_;
   std::vector<Real> mass_;
+  CutPairs own_cut_, next_cut_;
 };
 
 }  // namespace sphlua
