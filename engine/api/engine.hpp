@@ -85,6 +85,7 @@ class Engine final : public Simulation, private StepView {
   std::vector<unsigned char> active_;
   std::vector<Vec> body_force_;
   std::vector<typename Dim<D>::Mat> stress_weight_;  // scratch of the work and momentum passes
+  PairStore<D> pair_store_;  // per-slot values between pair passes (the "store" policy); not state
   std::vector<Vec> body_pair_force_;
   std::vector<unsigned char> contact_closed_;
   std::vector<std::size_t> body_begin_;  // particles of body b: [body_begin_[b], body_begin_[b+1])

@@ -180,7 +180,9 @@ void Engine<D>::save_state(CheckpointWriter& w) const {
   // The pair list itself is not saved: it was rebuilt this step (see
   // maybe_checkpoint) and a restart rebuilds it from the same positions, in
   // the same slots; what the next step reads per pair (contact activity) is
-  // saved. No pair forces: the work pass recomputes them (work_pass.hpp).
+  // saved. No per-pair values (pair forces, W): the restored run's store is
+  // invalid, so its first work pass recomputes them, bitwise
+  // (neighbors/pair_store.hpp).
   w.value<std::int64_t>("pairs.count", static_cast<std::int64_t>(pairs_.size()));
   w.array("active", active_);
   ckpt::put(w, "body_force", body_force_);

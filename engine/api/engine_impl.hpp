@@ -75,6 +75,7 @@ Engine<D>::Engine(SceneSpec scene) : scene_(std::move(scene)) {
   contact_closed_.assign(nb * nb, 0);
   ctx_ = std::make_unique<StepContext<D>>(StepContext<D>{P_, pairs_, active_, body_force_, body_pair_force_, contact_closed_, stress_weight_, 0.0});
   ctx_->bodies = nb;
+  ctx_->store = &pair_store_;
   getters_ = scalar_fields(P_);
   for (const auto& f : scene_.output.fields)
     if (!getters_.count(f) && f != "x" && f != "v" && f != "a" && f != "S" && f != "a_av")
@@ -177,18 +178,28 @@ void Engine<D>::build_pipeline_with() {
   const bool volume = scene_.volume_continuity && multibody;
   if (scene_.volume_continuity && !multibody)
     notes_.push_back("continuity = volume with one body: the momentum equation keeps the sigma/rho^2 form");
+  // The leapfrog keeps per-pair values between its pair passes, or recomputes
+  // them (neighbors/pair_store.hpp): a compile-time default per dimension.
+  bool store = leapfrog && kStorePairsByDefault<D>;
+  if (scene_.pair_storage == PairStorage::Recompute) store = false;
+  if (scene_.pair_storage == PairStorage::Store) {
+    if (!kStoreCompiled<D>) throw SceneError("pair_storage", "storing pair values is compiled for 1-D and 2-D only");
+    store = leapfrog;
+  }
+  // XSPH is fused into the leapfrog's work pass (same old pairs, same velocity).
+  const bool xsph_fused = P_.fields.xsph && leapfrog;
   if (leapfrog)
-    pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool W, bool V>() -> PassPtr {
-      if constexpr ((R && !S) || (W && !A)) return nullptr;
-      else return std::make_unique<WorkPass<D, A, S, R, C, W, V>>(vp, asw);
-    }, av, strength, art, contact, P_.fields.av_switch, volume));
-  if (P_.fields.xsph && leapfrog) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps));
+    pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool W, bool V, bool St, bool X>() -> PassPtr {
+      if constexpr ((R && !S) || (W && !A) || (St && !kStoreCompiled<D>)) return nullptr;
+      else return std::make_unique<WorkPass<D, A, S, R, C, W, V, St, X>>(vp, asw, scene_.xsph.eps);
+    }, av, strength, art, contact, P_.fields.av_switch, volume, store, xsph_fused));
   if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::Rebuild));
   pairs_.skin = scene_.neighbour_skin;
   pipe_.add(std::make_unique<NeighbourPass<D, K>>(scene_.neighbour_skin));
-  pipe_.add(dispatch_bools([&]<bool S, bool C, bool Vol>() -> PassPtr {
-    return std::make_unique<ContinuityPass<D, S, C, Vol>>(scene_.hdx);
-  }, strength, contact, scene_.volume_continuity));
+  pipe_.add(dispatch_bools([&]<bool S, bool C, bool Vol, bool St>() -> PassPtr {
+    if constexpr (St && !kStoreCompiled<D>) return nullptr;
+    else return std::make_unique<ContinuityPass<D, S, C, Vol, St>>(scene_.hdx);
+  }, strength, contact, scene_.volume_continuity, store));
   if (scene_.gradient_correction)
     pipe_.add(dispatch_bools([&]<bool C>() -> PassPtr { return std::make_unique<GradientCorrectionPass<D, C>>(); }, contact));
   // after the continuity pass, which decides the contact activity of this
@@ -230,10 +241,10 @@ void Engine<D>::build_pipeline_with() {
   if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::State));
   const bool sw = P_.fields.av_switch;
   if (sw) pipe_.add(std::make_unique<AvSwitchPass<D>>(scene_.viscosity.alpha_min, scene_.viscosity.alpha, scene_.viscosity.decay));
-  pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool M, bool W, bool V>() -> PassPtr {
-    if constexpr ((R && !S) || (C && !M) || (W && !A) || (V && !M)) return nullptr;
-    else return std::make_unique<MomentumPass<D, A, S, R, C, M, W, V>>(vp, asw);
-  }, av, strength, art, contact, multibody, sw, volume));
+  pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool M, bool W, bool V, bool St>() -> PassPtr {
+    if constexpr ((R && !S) || (C && !M) || (W && !A) || (V && !M) || (St && !kStoreCompiled<D>)) return nullptr;
+    else return std::make_unique<MomentumPass<D, A, S, R, C, M, W, V, St>>(vp, asw);
+  }, av, strength, art, contact, multibody, sw, volume, store));
 
   Vec g;
   for (int d = 0; d < D; ++d) g[d] = scene_.gravity[d];
@@ -272,7 +283,8 @@ std::vector<std::string> Engine<D>::passes() const {
   std::vector<std::string> out;
   for (Stage s : {Stage::Work, Stage::Neighbours, Stage::Pair1, Stage::Constitutive, Stage::Eos, Stage::Pair2, Stage::Correction})
     for (const auto& p : pipe_.passes())
-      if (p->stage() == s) out.push_back(p->name());
+      if (p->stage() == s)
+        for (const auto& name : p->names()) out.push_back(name);
   return out;
 }
 

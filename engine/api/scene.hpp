@@ -156,6 +156,8 @@ struct GuardSpec {
 // unknown) or plane stress (sigma_zz = 0, eps_zz solved; physics/plane_stress.hpp).
 enum class Planar { Strain, Stress };
 
+enum class PairStorage { Default, Store, Recompute };
+
 struct SceneSpec {
   int dim = 0;
   Planar planar = Planar::Strain;  // dim 2 only
@@ -179,6 +181,11 @@ struct SceneSpec {
   // (1 + skin) support h and are rebuilt when a particle has moved skin/2
   // support h_min; 0 rebuilds every step (neighbors/pair_list.hpp).
   double neighbour_skin = 0.2;  // continuity in the volume form (formulation.md 3)
+  // Per-pair values kept between the leapfrog's pair passes, or recomputed
+  // (neighbors/pair_store.hpp). Default: kept in 1-D and 2-D, recomputed in
+  // 3-D. Not a deck option: for tests and benchmarks (Store is compiled for
+  // 1-D and 2-D only); bitwise the same results either way.
+  PairStorage pair_storage = PairStorage::Default;
   ArtificialStressSpec artificial_stress;
   XsphSpec xsph;
   std::vector<PlaneSpec> planes;

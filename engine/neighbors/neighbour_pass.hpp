@@ -19,6 +19,7 @@ class NeighbourPass final : public Pass<D> {
   }
   void run(StepContext<D>& ctx) override {
     ctx.pairs.template update<Kernel>(ctx.P.x, ctx.P.h, &ctx.P.body, ctx.P.owned);
+    if (ctx.store) ctx.store->invalidate();  // new pairs, new positions
   }
 
  private:

@@ -93,20 +93,35 @@ class PairList {
     return {i, j, W, F, xij};
   }
 
-  // f(k, pair) over i's near pairs, then over its far pairs.
-  template <class Kernel, class F>
-  void visit_near(std::size_t i, F&& f) const {
+  // The pair (i, j) with W and F given (kept per slot by an earlier pass at
+  // the same positions, neighbors/pair_store.hpp): x_ij is the same
+  // subtraction as in pair(), so the result is bitwise pair()'s.
+  Pair<D> stored_pair(int i, int j, Real W, Real F) const { return {i, j, W, F, (*x_)[i] - (*x_)[j]}; }
+
+  // f(k, geom(k, i, j)) over i's near pairs, then over its far pairs; geom
+  // gives the pair of slot k (the kernel's, or the stored one).
+  template <class G, class F>
+  void visit_near_with(std::size_t i, G&& geom, F&& f) const {
     const Slots& s = slot_[i];
     const int* pj = pj_[i / kChunk].data();
     const std::size_t base = base_[i / kChunk];
-    for (int c = s.begin; c < s.near_end; ++c) f(base + c, pair<Kernel>(static_cast<int>(i), pj[c]));
+    for (int c = s.begin; c < s.near_end; ++c) f(base + c, geom(base + c, static_cast<int>(i), pj[c]));
+  }
+  template <class G, class F>
+  void visit_far_with(std::size_t i, G&& geom, F&& f) const {
+    const Slots& s = slot_[i];
+    const int* pj = pj_[i / kChunk].data();
+    const std::size_t base = base_[i / kChunk];
+    for (int c = s.far_begin; c < s.end; ++c) f(base + c, geom(base + c, static_cast<int>(i), pj[c]));
+  }
+  // The same with the kernel's geometry.
+  template <class Kernel, class F>
+  void visit_near(std::size_t i, F&& f) const {
+    visit_near_with(i, [this](std::size_t, int a, int b) { return pair<Kernel>(a, b); }, f);
   }
   template <class Kernel, class F>
   void visit_far(std::size_t i, F&& f) const {
-    const Slots& s = slot_[i];
-    const int* pj = pj_[i / kChunk].data();
-    const std::size_t base = base_[i / kChunk];
-    for (int c = s.far_begin; c < s.end; ++c) f(base + c, pair<Kernel>(static_cast<int>(i), pj[c]));
+    visit_far_with(i, [this](std::size_t, int a, int b) { return pair<Kernel>(a, b); }, f);
   }
 
   // g(Kernel{}) with the kernel of the last update, a compile-time type.

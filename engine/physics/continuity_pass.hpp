@@ -16,7 +16,8 @@
 // energy with AV off). At release the cross-body density contributions are
 // back to about zero, since they integrate to the change of W_ij and the
 // interface has returned to its unstrained spacing.
-// Reads: x, v, m, rho, h, body, body_pair_force. Writes: drho, (L), (active, contact_closed).
+// Reads: x, v, m, rho, h, body, body_pair_force. Writes: drho, (L), (active, contact_closed),
+// (store: W, F per pair slot).
 #pragma once
 #include "physics/stress.hpp"
 #include "parallel/pair_loop.hpp"
@@ -24,7 +25,9 @@
 
 namespace sphlua {
 
-template <int D, bool Strength, bool Contact, bool Volume = false>
+// Store: W and F of every pair slot are kept for the later passes on the
+// same pairs (neighbors/pair_store.hpp).
+template <int D, bool Strength, bool Contact, bool Volume = false, bool Store = false>
 class ContinuityPass final : public Pass<D> {
  public:
   explicit ContinuityPass(Real hdx = 1.0) : hdx_(hdx) {}
@@ -47,8 +50,17 @@ class ContinuityPass final : public Pass<D> {
       if constexpr (Strength) P.L[i].setZero();
     });
     if constexpr (Contact) decide_contact(ctx);
+    [[maybe_unused]] Real* Wk = nullptr;
+    [[maybe_unused]] Real* Fk = nullptr;
+    if constexpr (Store) {
+      ctx.store->W.resize(ctx.pairs.slots());
+      ctx.store->F.resize(ctx.pairs.slots());
+      Wk = ctx.store->W.data();
+      Fk = ctx.store->F.data();
+    }
 
     for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+      if constexpr (Store) { Wk[k] = pr.W; Fk[k] = pr.F; }
       if constexpr (Contact) if (!ctx.active[k]) return;
       const int i = pr.i, j = pr.j;
       const Vec g = pr.F * pr.xij;
@@ -68,6 +80,7 @@ class ContinuityPass final : public Pass<D> {
       }
     });
     if constexpr (Volume) volume_scale(ctx);
+    if constexpr (Store) ctx.store->geometry = true;
   }
 
  private:

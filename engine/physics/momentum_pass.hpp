@@ -21,9 +21,10 @@
 //   de_av_i  = 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij
 // a = pressure/stress part + a_av; de_new includes the AV work. With several bodies, the force
 // that each body receives from the others is summed too (contact diagnostics).
-// The pair force is not kept: the work pass of the next step recomputes it
-// (pair_force() below), from the state this pass saw and, for the AV, the
-// velocity it saw (v_work).
+// The pair force is kept per slot with the "store" policy (1-D, 2-D:
+// neighbors/pair_store.hpp); with "recompute" (3-D) the work pass of the next
+// step recomputes it (pair_force() below), from the state this pass saw and,
+// for the AV, the velocity it saw (v_work).
 // Reads: x, v, m, rho, p, c, h, (S), body, (active). Writes: a, de_new, de,
 // stress_weight (scratch), (a_av, de_av, mu_max, v_work), body_force.
 #pragma once
@@ -110,8 +111,11 @@ template <int D, bool AV, bool ArtStress, bool Switch, bool Volume>
   return out;
 }
 
+// Store (the leapfrog's "store" policy, neighbors/pair_store.hpp): W and F
+// come from the continuity pass's store, and the pair force f and fi - fj
+// are kept per slot for the next step's work pass.
 template <int D, bool AV, bool Strength, bool ArtStress, bool Contact, bool MultiBody, bool Switch = false,
-          bool Volume = false>
+          bool Volume = false, bool Store = false>
 class MomentumPass final : public Pass<D> {
  public:
   MomentumPass(ViscosityParams av, ArtificialStressWeight<D> asw) : av_(av), asw_(asw) {}
@@ -125,11 +129,11 @@ class MomentumPass final : public Pass<D> {
     if (AV) t += Switch ? ", Monaghan AV with per-particle alpha (Morris-Monaghan switch; a_av, de_av kept separately)"
                         : ", Monaghan AV (a_av, de_av kept separately)";
     if (MultiBody) t += ", inter-body force";
+    if (Store) t += "; W, grad W kept by the continuity pass, pair forces kept for the work pass";
     return t;
   }
 
   void run(StepContext<D>& ctx) override {
-    using Vec = typename Dim<D>::Vec;
     auto& P = ctx.P;
     const std::size_t n = P.size();
     auto& sr2 = ctx.stress_weight;
@@ -150,11 +154,33 @@ class MomentumPass final : public Pass<D> {
       for (auto& f : ctx.body_force) f.setZero();
       for (auto& f : ctx.body_pair_force) f.setZero();
     }
+    if constexpr (Store) {
+      PairStore<D>& st = *ctx.store;
+      ensure_geometry(ctx.pairs, st);
+      st.f.resize(ctx.pairs.slots());
+      st.split.resize(ctx.pairs.slots());
+      accumulate(ctx, [&](auto&& f) { for_each_stored_pair(ctx.pairs, st, f); });
+      st.forces = true;
+    } else {
+      accumulate(ctx, [&](auto&& f) { for_each_pair(ctx.pairs, f); });
+    }
+  }
+
+ private:
+  // The pair sums, over the pairs that `loop` visits (Store: each force kept).
+  template <class Loop>
+  void accumulate(StepContext<D>& ctx, Loop&& loop) {
+    using Vec = typename Dim<D>::Vec;
+    auto& P = ctx.P;
+    auto& sr2 = ctx.stress_weight;
+    [[maybe_unused]] Vec* fk = nullptr;
+    [[maybe_unused]] Vec* sk = nullptr;
+    if constexpr (Store) { fk = ctx.store->f.data(); sk = ctx.store->split.data(); }
     const Real eta2 = av_.eta * av_.eta;
 
     // Pairs between bodies are far pairs (pair_list.hpp), run serially: the
     // per-body force sums below need no lock.
-    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+    loop([&](std::size_t k, const Pair<D>& pr) {
       if constexpr (Contact) if (!ctx.active[k]) return;
       const int i = pr.i, j = pr.j;
       const Vec g = pr.F * pr.xij;
@@ -173,6 +199,7 @@ class MomentumPass final : public Pass<D> {
           P.mu_max[j] = std::max(P.mu_max[j], -pf.mu);
         }
       }
+      if constexpr (Store) { fk[k] = pf.f; sk[k] = pf.fi - pf.fj; }
       const Vec& f = pf.f;
       P.a[i] += P.m[j] * f;
       P.a[j] -= P.m[i] * f;
@@ -192,7 +219,6 @@ class MomentumPass final : public Pass<D> {
     });
   }
 
- private:
   ViscosityParams av_;
   ArtificialStressWeight<D> asw_;
 };

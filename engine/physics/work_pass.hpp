@@ -14,8 +14,16 @@
 // speeds gives bitwise the same forces, the AV from the velocity the
 // momentum pass saw (v_work). That costs one more pass of kernel and force
 // arithmetic per step and saves 48 bytes per pair (2 kB per particle in 3-D).
-// Reads: v, v_work, m, rho, p, S, c, h, (R, alpha_av, active). Writes: de_old,
-// stress_weight (scratch).
+// With the "store" policy (1-D, 2-D: neighbors/pair_store.hpp) the momentum
+// pass has kept f_ij and f_i - f_j per pair slot and this pass only takes the
+// dot products; it recomputes them only when the store is invalid (the first
+// step after a restart), with the same pair_force(), so bitwise alike.
+// Xsph (the leapfrog): XSPH (xsph_pass.hpp) is fused in. It runs on the same
+// old pairs with the same half-step velocity at the same stage, so one pair
+// loop does both; its sums are taken in the same pair order, so v_xsph is
+// bitwise what the separate XsphPass gives.
+// Reads: v, v_work, m, rho, p, S, c, h, (R, alpha_av, active, store). Writes:
+// de_old, (v_xsph), stress_weight (scratch).
 #pragma once
 #include "physics/momentum_pass.hpp"
 #include "physics/stress.hpp"
@@ -24,49 +32,102 @@
 
 namespace sphlua {
 
-template <int D, bool AV, bool Strength, bool ArtStress, bool Contact, bool Switch = false, bool Volume = false>
+template <int D, bool AV, bool Strength, bool ArtStress, bool Contact, bool Switch = false, bool Volume = false,
+          bool Store = false, bool Xsph = false>
 class WorkPass final : public Pass<D> {
  public:
-  WorkPass(ViscosityParams av, ArtificialStressWeight<D> asw) : av_(av), asw_(asw) {}
-  std::string name() const override { return "work_old"; }
+  WorkPass(ViscosityParams av, ArtificialStressWeight<D> asw, Real xsph_eps = 0.0)
+      : av_(av), asw_(asw), eps_(xsph_eps) {}
+  std::string name() const override { return Xsph ? "work_old+xsph" : "work_old"; }
+  std::vector<std::string> names() const override {
+    if (Xsph) return {"work_old", "xsph"};
+    return {"work_old"};
+  }
   Stage stage() const override { return Stage::Work; }
   std::string terms() const override {
-    return std::string(Strength ? "stress" : "pressure") + (AV ? " and AV" : "") +
-           " work of the old forces (recomputed on the old pairs) on v^{n+1/2}";
+    std::string t = std::string(Strength ? "stress" : "pressure") + (AV ? " and AV" : "") +
+                    (Store ? " work of the old forces (kept per pair by the momentum pass) on v^{n+1/2}"
+                           : " work of the old forces (recomputed on the old pairs) on v^{n+1/2}");
+    if (Xsph) t += "; XSPH velocity smoothing, eps = " + std::to_string(eps_) + " (fused: same pairs and velocity)";
+    return t;
   }
   void run(StepContext<D>& ctx) override {
-    using Vec = typename Dim<D>::Vec;
     auto& P = ctx.P;
     const std::size_t n = P.size();
+    // the stress weights only for recomputing forces
+    bool recompute = true;
+    if constexpr (Store) recompute = !ctx.store->forces;
     auto& sr2 = ctx.stress_weight;
-    sr2.resize(n);
+    if (recompute) sr2.resize(n);
     for_each_particle(n, [&](std::size_t i) {
       P.de_old[i] = 0.0;
-      sr2[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
+      if constexpr (Xsph) P.v_xsph[i].setZero();
+      if (recompute) sr2[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
     });
-    const Real eta2 = av_.eta * av_.eta;
-    const std::vector<Vec>& v_av = AV ? P.v_work : P.v;
-    // With f_ij the old force and d_ij = f_i - f_j the difference of its two
-    // own-stress parts, each particle's share of the work on the new
-    // velocity is -1/2 v_ij . (f_ij +- d_ij) (own stress whole, the rest
-    // halved, as momentum_pass.hpp books it).
-    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
-      if constexpr (Contact) if (!ctx.active[k]) return;
-      const int i = pr.i, j = pr.j;
-      const Vec g = pr.F * pr.xij;
-      const PairForce<D> pf = pair_force<D, AV, ArtStress, Switch, Volume>(P, sr2, v_av, pr, g, av_, asw_, eta2);
-      const Vec split = pf.fi - pf.fj;
-      const Vec vij = P.v[i] - P.v[j];
-      const Real w = -0.5 * vij.dot(pf.f);
-      const Real d = -0.5 * vij.dot(split);
-      P.de_old[i] += P.m[j] * (w + d);
-      P.de_old[j] += P.m[i] * (w - d);
-    });
+    if constexpr (Store) {
+      PairStore<D>& st = *ctx.store;
+      ensure_geometry(ctx.pairs, st);
+      if (!st.forces) refill_forces(ctx, st);
+      const auto* fk = st.f.data();
+      const auto* sk = st.split.data();
+      for_each_stored_pair(ctx.pairs, st, [&](std::size_t k, const Pair<D>& pr) {
+        if constexpr (Contact) if (!ctx.active[k]) return;
+        book(P, pr, fk[k], sk[k]);
+      });
+    } else {
+      const Real eta2 = av_.eta * av_.eta;
+      const auto& v_av = AV ? P.v_work : P.v;
+      for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+        if constexpr (Contact) if (!ctx.active[k]) return;
+        const typename Dim<D>::Vec g = pr.F * pr.xij;
+        const PairForce<D> pf = pair_force<D, AV, ArtStress, Switch, Volume>(P, sr2, v_av, pr, g, av_, asw_, eta2);
+        book(P, pr, pf.f, pf.fi - pf.fj);
+      });
+    }
   }
 
  private:
+  using Vec = typename Dim<D>::Vec;
+
+  // With f_ij the old force and d_ij = f_i - f_j the difference of its two
+  // own-stress parts, each particle's share of the work on the new velocity
+  // is -1/2 v_ij . (f_ij +- d_ij) (own stress whole, the rest halved, as
+  // momentum_pass.hpp books it); and the XSPH sum.
+  [[gnu::always_inline]] inline void book(Particles<D>& P, const Pair<D>& pr, const Vec& f, const Vec& split) const {
+    const int i = pr.i, j = pr.j;
+    const Vec vij = P.v[i] - P.v[j];
+    const Real w = -0.5 * vij.dot(f);
+    const Real d = -0.5 * vij.dot(split);
+    P.de_old[i] += P.m[j] * (w + d);
+    P.de_old[j] += P.m[i] * (w - d);
+    if constexpr (Xsph) {
+      const Vec x = (eps_ * pr.W / (0.5 * (P.rho[i] + P.rho[j]))) * (P.v[j] - P.v[i]);
+      P.v_xsph[i] += P.m[j] * x;
+      P.v_xsph[j] -= P.m[i] * x;
+    }
+  }
+
+  // The momentum pass's forces, recomputed into the store (after a restart):
+  // the same pair_force() on the same pairs, state and velocity (v_work).
+  void refill_forces(StepContext<D>& ctx, PairStore<D>& st) {
+    auto& P = ctx.P;
+    const Real eta2 = av_.eta * av_.eta;
+    const auto& v_av = AV ? P.v_work : P.v;
+    st.f.resize(ctx.pairs.slots());
+    st.split.resize(ctx.pairs.slots());
+    for_each_stored_pair(ctx.pairs, st, [&](std::size_t k, const Pair<D>& pr) {
+      if constexpr (Contact) if (!ctx.active[k]) return;
+      const Vec g = pr.F * pr.xij;
+      const PairForce<D> pf = pair_force<D, AV, ArtStress, Switch, Volume>(P, ctx.stress_weight, v_av, pr, g, av_, asw_, eta2);
+      st.f[k] = pf.f;
+      st.split[k] = pf.fi - pf.fj;
+    });
+    st.forces = true;
+  }
+
   ViscosityParams av_;
   ArtificialStressWeight<D> asw_;
+  Real eps_;
 };
 
 }  // namespace sphlua

@@ -13,8 +13,10 @@ namespace sphlua {
 template <int D>
 class XsphPass final : public Pass<D> {
  public:
-  // Leapfrog: on the old pairs before the drift (Stage::Work); the
-  // predictor-corrector: on the new pairs of each evaluation (Stage::Pair1).
+  // The predictor-corrector: on the new pairs of each evaluation
+  // (Stage::Pair1). The leapfrog's XSPH (on the old pairs before the drift)
+  // is fused into its work pass (work_pass.hpp); Stage::Work still runs this
+  // pass alone there, as a reference for tests.
   explicit XsphPass(Real eps, Stage stage = Stage::Work) : eps_(eps), stage_(stage) {}
   std::string name() const override { return "xsph"; }
   Stage stage() const override { return stage_; }

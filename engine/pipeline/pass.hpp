@@ -10,6 +10,7 @@
 
 #include "core/types.hpp"
 #include "neighbors/pair_list.hpp"
+#include "neighbors/pair_store.hpp"
 #include "particles/particles.hpp"
 
 namespace sphlua {
@@ -47,6 +48,9 @@ struct StepContext {
   const std::vector<Mat3>* S_base = nullptr;
   const std::vector<Real>* eps_p_base = nullptr;
   const std::vector<Real>* alpha_base = nullptr;
+  // Per-slot values kept between pair passes (the "store" policy,
+  // neighbors/pair_store.hpp); invalidated by the neighbour pass.
+  PairStore<D>* store = nullptr;
 };
 
 template <int D>
@@ -54,6 +58,9 @@ class Pass {
  public:
   virtual ~Pass() = default;
   virtual std::string name() const = 0;
+  // The passes this one stands for in the pipeline list (Engine::passes()):
+  // a fused pass does the work of several.
+  virtual std::vector<std::string> names() const { return {name()}; }
   virtual Stage stage() const = 0;
   // The terms this pass evaluates, for --dry-run and the run log.
   virtual std::string terms() const = 0;

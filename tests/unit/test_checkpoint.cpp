@@ -150,3 +150,46 @@ TEST_CASE("checkpoint: another deck, other parameters, another scene or a damage
   damaged("", "not a sphlua checkpoint");
   damaged("#!/bin/sh\necho not a checkpoint\n", "not a sphlua checkpoint");
 }
+
+// The "store" policy (neighbors/pair_store.hpp: W, grad W and the pair
+// forces kept per pair slot between the leapfrog's pair passes; the default
+// in 2-D) against "recompute": the same run, bitwise. Once with a checkpoint
+// every step (the Verlet list rebuilt every step, equal checkpoint files) and
+// once without (candidates reused over several steps), on the busy scene and
+// on a variant with wall friction (its normal force is the momentum pass's
+// pair force) and one continuum.
+TEST_CASE("checkpoint: storing pair values between pair passes gives bitwise the run that recomputes them", "[checkpoint]") {
+  const long steps = 40;
+  const std::vector<std::string> fields = {"x", "y", "vx", "vy", "ax", "ay", "rho", "p", "e", "s_xx", "s_xy", "s_yy",
+                                           "eps_p", "alpha_av", "de_av", "drho"};
+  for (const bool friction : {false, true}) {
+    for (const bool checkpoints : {true, false}) {
+      INFO("friction " << friction << ", checkpoints " << checkpoints);
+      TempDir a, b;
+      auto scene = [&](const fs::path& dir, PairStorage ps) {
+        SceneSpec s = busy_scene(dir.string());
+        s.pair_storage = ps;
+        if (friction) {
+          s.planes[0].friction = 0.3;
+          s.contact = ContactMode::Continuum;
+        }
+        return s;
+      };
+      auto stored = Simulation::create(scene(a.path, PairStorage::Store));
+      auto recomputed = Simulation::create(scene(b.path, PairStorage::Recompute));
+      CHECK_THAT(stored->describe(), Catch::Contains("kept per pair by the momentum pass"));
+      CHECK_THAT(recomputed->describe(), Catch::Contains("recomputed on the old pairs"));
+      if (checkpoints) {
+        stored->set_checkpoints(every_step());
+        recomputed->set_checkpoints(every_step());
+      }
+      stored->advance(steps);
+      recomputed->advance(steps);
+      for (const auto& f : fields) {
+        INFO(f);
+        CHECK(stored->state().values(f, {}) == recomputed->state().values(f, {}));
+      }
+      if (checkpoints) CHECK(slurp(ckpt(a.path, steps)) == slurp(ckpt(b.path, steps)));
+    }
+  }
+}
