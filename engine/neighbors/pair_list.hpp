@@ -100,15 +100,19 @@ class PairList {
 
   // f(k, geom(k, i, j)) over i's near pairs, then over its far pairs; geom
   // gives the pair of slot k (the kernel's, or the stored one).
+  // flatten: everything a pass does per pair is inlined into this loop. GCC
+  // otherwise left small calls out of line in the big pair bodies (measured
+  // on the rings: Eigen's scalar x vector assignment, the kernel and the
+  // artificial-stress weight, 11 % of the run as calls per pair).
   template <class G, class F>
-  void visit_near_with(std::size_t i, G&& geom, F&& f) const {
+  [[gnu::flatten]] void visit_near_with(std::size_t i, G&& geom, F&& f) const {
     const Slots& s = slot_[i];
     const int* pj = pj_[i / kChunk].data();
     const std::size_t base = base_[i / kChunk];
     for (int c = s.begin; c < s.near_end; ++c) f(base + c, geom(base + c, static_cast<int>(i), pj[c]));
   }
   template <class G, class F>
-  void visit_far_with(std::size_t i, G&& geom, F&& f) const {
+  [[gnu::flatten]] void visit_far_with(std::size_t i, G&& geom, F&& f) const {
     const Slots& s = slot_[i];
     const int* pj = pj_[i / kChunk].data();
     const std::size_t base = base_[i / kChunk];
