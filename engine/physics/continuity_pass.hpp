@@ -45,10 +45,15 @@ class ContinuityPass final : public Pass<D> {
     using Vec = typename Dim<D>::Vec;
     auto& P = ctx.P;
     const std::size_t n = P.size();
+    // m/rho per particle, once: the same division the pair terms took per
+    // pair (two per pair), so bitwise the same values
+    if constexpr (Strength || Volume) vol_.resize(n);
     for_each_particle(n, [&](std::size_t i) {
       P.drho[i] = 0.0;
       if constexpr (Strength) P.L[i].setZero();
+      if constexpr (Strength || Volume) vol_[i] = P.m[i] / P.rho[i];
     });
+    [[maybe_unused]] const Real* vol = vol_.data();
     if constexpr (Contact) decide_contact(ctx);
     [[maybe_unused]] Real* Wk = nullptr;
     [[maybe_unused]] Real* Fk = nullptr;
@@ -67,16 +72,16 @@ class ContinuityPass final : public Pass<D> {
       const Vec vij = P.v[i] - P.v[j];
       const Real vdw = vij.dot(g);
       if constexpr (Volume) {
-        P.drho[i] += P.m[j] / P.rho[j] * vdw;
-        P.drho[j] += P.m[i] / P.rho[i] * vdw;
+        P.drho[i] += vol[j] * vdw;
+        P.drho[j] += vol[i] * vdw;
       } else {
         P.drho[i] += P.m[j] * vdw;
         P.drho[j] += P.m[i] * vdw;
       }
       if constexpr (Strength) {
         const typename Dim<D>::Mat vg = vij * g.transpose();
-        P.L[i] -= (P.m[j] / P.rho[j]) * vg;
-        P.L[j] -= (P.m[i] / P.rho[i]) * vg;
+        P.L[i] -= vol[j] * vg;
+        P.L[j] -= vol[i] * vg;
       }
     });
     if constexpr (Volume) volume_scale(ctx);
@@ -127,6 +132,7 @@ class ContinuityPass final : public Pass<D> {
   }
 
   Real hdx_;
+  std::vector<Real> vol_;  // m/rho per particle (scratch)
   std::vector<typename Dim<D>::Vec> centroid_;
   std::vector<Real> mass_;
 };
