@@ -86,6 +86,7 @@ class Engine final : public Simulation, private StepView {
   std::vector<unsigned char> active_;
   std::vector<Vec> body_force_;
   std::vector<typename Dim<D>::Mat> stress_weight_;  // scratch of the work and momentum passes
+  PairStore<D> pair_store_;  // per-slot values between pair passes (the "store" policy); not state
   std::vector<Vec> body_pair_force_;
   std::vector<unsigned char> contact_closed_;
   CutPairs cut_pairs_;  // inter-body pairs the contact has cut (pass.hpp)

@@ -27,7 +27,8 @@
 // gaining 60 % kinetic energy with AV off). Cut pairs are kept by particle pair (i, j) across
 // neighbour rebuilds (StepContext::cut_pairs, checkpointed) until they leave
 // the support. Pairs with a mirror ghost follow the body rule alone.
-// Reads: x, v, m, rho, h, body, body_pair_force, (p, S). Writes: drho, (L), (active, contact_closed, cut_pairs).
+// Reads: x, v, m, rho, h, body, body_pair_force, (p, S). Writes: drho, (L), (active, contact_closed, cut_pairs),
+// (store: W, F per pair slot).
 #pragma once
 #include "physics/stress.hpp"
 #include "parallel/pair_loop.hpp"
@@ -35,7 +36,9 @@
 
 namespace sphlua {
 
-template <int D, bool Strength, bool Contact, bool Volume = false>
+// Store: W and F of every pair slot are kept for the later passes on the
+// same pairs (neighbors/pair_store.hpp).
+template <int D, bool Strength, bool Contact, bool Volume = false, bool Store = false>
 class ContinuityPass final : public Pass<D> {
  public:
   explicit ContinuityPass(Real hdx = 1.0) : hdx_(hdx) {}
@@ -53,32 +56,47 @@ class ContinuityPass final : public Pass<D> {
     using Vec = typename Dim<D>::Vec;
     auto& P = ctx.P;
     const std::size_t n = P.size();
+    // m/rho per particle, once: the same division the pair terms took per
+    // pair (two per pair), so bitwise the same values
+    if constexpr (Strength || Volume) vol_.resize(n);
     for_each_particle(n, [&](std::size_t i) {
       P.drho[i] = 0.0;
       if constexpr (Strength) P.L[i].setZero();
+      if constexpr (Strength || Volume) vol_[i] = P.m[i] / P.rho[i];
     });
+    [[maybe_unused]] const Real* vol = vol_.data();
     if constexpr (Contact) decide_contact(ctx);
+    [[maybe_unused]] Real* Wk = nullptr;
+    [[maybe_unused]] Real* Fk = nullptr;
+    if constexpr (Store) {
+      ctx.store->W.resize(ctx.pairs.slots());
+      ctx.store->F.resize(ctx.pairs.slots());
+      Wk = ctx.store->W.data();
+      Fk = ctx.store->F.data();
+    }
 
     for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
+      if constexpr (Store) { Wk[k] = pr.W; Fk[k] = pr.F; }
       if constexpr (Contact) if (!ctx.active[k]) return;
       const int i = pr.i, j = pr.j;
       const Vec g = pr.F * pr.xij;
       const Vec vij = P.v[i] - P.v[j];
       const Real vdw = vij.dot(g);
       if constexpr (Volume) {
-        P.drho[i] += P.m[j] / P.rho[j] * vdw;
-        P.drho[j] += P.m[i] / P.rho[i] * vdw;
+        P.drho[i] += vol[j] * vdw;
+        P.drho[j] += vol[i] * vdw;
       } else {
         P.drho[i] += P.m[j] * vdw;
         P.drho[j] += P.m[i] * vdw;
       }
       if constexpr (Strength) {
         const typename Dim<D>::Mat vg = vij * g.transpose();
-        P.L[i] -= (P.m[j] / P.rho[j]) * vg;
-        P.L[j] -= (P.m[i] / P.rho[i]) * vg;
+        P.L[i] -= vol[j] * vg;
+        P.L[j] -= vol[i] * vg;
       }
     });
     if constexpr (Volume) volume_scale(ctx);
+    if constexpr (Store) ctx.store->geometry = true;
   }
 
  private:
@@ -157,6 +175,7 @@ class ContinuityPass final : public Pass<D> {
   }
 
   Real hdx_;
+  std::vector<Real> vol_;  // m/rho per particle (scratch)
   std::vector<typename Dim<D>::Vec> centroid_;
   std::vector<Real> mass_;
   CutPairs own_cut_, next_cut_;

@@ -11,6 +11,7 @@
 
 #include "core/types.hpp"
 #include "neighbors/pair_list.hpp"
+#include "neighbors/pair_store.hpp"
 #include "particles/particles.hpp"
 
 namespace sphlua {
@@ -58,6 +59,9 @@ struct StepContext {
   // Contact state that outlives the pair list (engine-owned, checkpointed);
   // null: the continuity pass keeps its own.
   CutPairs* cut_pairs = nullptr;
+  // Per-slot values kept between pair passes (the "store" policy,
+  // neighbors/pair_store.hpp); invalidated by the neighbour pass.
+  PairStore<D>* store = nullptr;
 };
 
 template <int D>
@@ -65,6 +69,9 @@ class Pass {
  public:
   virtual ~Pass() = default;
   virtual std::string name() const = 0;
+  // The passes this one stands for in the pipeline list (Engine::passes()):
+  // a fused pass does the work of several.
+  virtual std::vector<std::string> names() const { return {name()}; }
   virtual Stage stage() const = 0;
   // The terms this pass evaluates, for --dry-run and the run log.
   virtual std::string terms() const = 0;
