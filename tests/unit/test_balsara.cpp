@@ -19,21 +19,11 @@ MaterialSpec water_like() {
   return m;
 }
 
-// A 40 mm square (dx = 1 mm) in the velocity field v = (a x + b y, c x + d y).
+// test_support's block in v = (a x + b y, c x + d y), AV on with switch sw, 2 steps.
 SceneSpec block(const MaterialSpec& m, double a, double b, double c, double d, AvSwitch sw) {
-  SceneSpec s;
-  s.dim = 2;
-  s.hdx = 1.3;
-  s.dt = 1e-8;
-  s.max_steps = 2;
+  SceneSpec s = velocity_block(m, a, b, c, d, 2);
+  s.viscosity.enabled = true;
   s.viscosity.av_switch = sw;
-  s.materials.push_back(m);
-  BodySpec bd;
-  bd.name = "block";
-  bd.dx = 1e-3;
-  bd.x = lattice_fill(*make_rectangle({-0.02, -0.02, 0}, {0.02, 0.02, 0}), 2, bd.dx);
-  for (const auto& x : bd.x) bd.v.push_back({a * x[0] + b * x[1], c * x[0] + d * x[1], 0});
-  s.bodies.push_back(bd);
   return s;
 }
 

@@ -12,6 +12,7 @@
 #include "api/simulation.hpp"
 #include "geometry/shape.hpp"
 #include "rods_scene.hpp"
+#include "test_support.hpp"
 
 using namespace sphlua;
 using Catch::Matchers::Contains;
@@ -20,16 +21,7 @@ namespace {
 
 constexpr double kDx = 1e-3, kH = 0.02, kRho0 = 2700, kK = 70e9, kMu = 26e9;
 
-MaterialSpec elastic_al() {
-  MaterialSpec m;
-  m.name = "al";
-  m.rho0 = kRho0;
-  m.eos.kind = EosKind::Linear;
-  m.eos.K = kK;
-  m.strength.kind = StrengthKind::Elastic;
-  m.strength.mu = kMu;
-  return m;
-}
+MaterialSpec elastic_al() { return test::elastic("al", kRho0, kK, kMu); }
 
 // A 20 x 20 elastic block at rest, every particle moved by up to `shake` dx
 // in x and y (fixed seed; mt19937 is fully specified, the mapping to [-1, 1)

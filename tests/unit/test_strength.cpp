@@ -9,6 +9,7 @@
 #include "api/simulation.hpp"
 #include "geometry/shape.hpp"
 #include "materials/strength.hpp"
+#include "test_support.hpp"
 
 using namespace sphlua;
 
@@ -172,14 +173,7 @@ TEST_CASE("strength (engine, 2-D): simple shear gives the Jaumann solution, S_xx
   s.cfl = 0.3;
   s.t_end = t_end;
   s.viscosity.enabled = false;
-  MaterialSpec m;
-  m.name = "steel";
-  m.rho0 = 7850.0;
-  m.eos.kind = EosKind::Linear;
-  m.eos.K = 160e9;
-  m.strength.kind = StrengthKind::Elastic;
-  m.strength.mu = mu;
-  s.materials.push_back(m);
+  s.materials.push_back(test::elastic("steel", 7850.0, 160e9, mu));
   BodySpec b;
   b.name = "block";
   b.dx = dx;

@@ -51,10 +51,21 @@ inline MaterialSpec steel(double yield = 0.3e9, StrengthKind kind = StrengthKind
   return m;
 }
 
-// A 40 mm square steel block (dx = 1 mm) strained by v_x = -k x, k = 100/s, AV
-// off, fixed dt 1e-8: L = diag(-k, 0, 0) everywhere, so an interior particle
-// has S_xx = -4 mu k t / 3, S_yy = S_zz = 2 mu k t / 3 while elastic.
-inline SceneSpec straining_block(const MaterialSpec& m, long steps = 20) {
+// An elastic material with a linear EOS: bulk modulus K, shear modulus mu.
+inline MaterialSpec elastic(const std::string& name, double rho0, double K, double mu) {
+  MaterialSpec m;
+  m.name = name;
+  m.rho0 = rho0;
+  m.eos.kind = EosKind::Linear;
+  m.eos.K = K;
+  m.strength.kind = StrengthKind::Elastic;
+  m.strength.mu = mu;
+  return m;
+}
+
+// A 40 mm square block (dx = 1 mm, hdx 1.3, fixed dt 1e-8, AV off) in the
+// linear velocity field v = (a x + b y, c x + d y).
+inline SceneSpec velocity_block(const MaterialSpec& m, double a, double b, double c, double d, long steps) {
   SceneSpec s;
   s.dim = 2;
   s.hdx = 1.3;
@@ -62,13 +73,20 @@ inline SceneSpec straining_block(const MaterialSpec& m, long steps = 20) {
   s.max_steps = steps;
   s.viscosity.enabled = false;
   s.materials.push_back(m);
-  BodySpec b;
-  b.name = "block";
-  b.dx = 1e-3;
-  b.x = lattice_fill(*make_rectangle({-0.02, -0.02, 0}, {0.02, 0.02, 0}), 2, b.dx);
-  for (const auto& x : b.x) b.v.push_back({-100.0 * x[0], 0, 0});
-  s.bodies.push_back(b);
+  BodySpec bd;
+  bd.name = "block";
+  bd.dx = 1e-3;
+  bd.x = lattice_fill(*make_rectangle({-0.02, -0.02, 0}, {0.02, 0.02, 0}), 2, bd.dx);
+  for (const auto& x : bd.x) bd.v.push_back({a * x[0] + b * x[1], c * x[0] + d * x[1], 0});
+  s.bodies.push_back(bd);
   return s;
+}
+
+// The block strained by v_x = -k x, k = 100/s: L = diag(-k, 0, 0)
+// everywhere, so an interior particle has S_xx = -4 mu k t / 3,
+// S_yy = S_zz = 2 mu k t / 3 while elastic.
+inline SceneSpec straining_block(const MaterialSpec& m, long steps = 20) {
+  return velocity_block(m, -100.0, 0, 0, 0, steps);
 }
 
 // The particle nearest the origin (of body 0), as a one-particle selection.

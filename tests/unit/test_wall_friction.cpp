@@ -10,6 +10,7 @@
 
 #include "api/simulation.hpp"
 #include "geometry/shape.hpp"
+#include "test_support.hpp"
 
 using namespace sphlua;
 
@@ -23,14 +24,8 @@ SceneSpec sliding_block(double mu) {
   SceneSpec s;
   s.dim = 2;
   s.gravity = {0, -g, 0};
-  MaterialSpec m;
-  m.name = "block";
-  m.rho0 = 1000;
-  m.eos.kind = EosKind::Linear;
-  m.eos.K = 4.5e7;
-  m.strength.kind = StrengthKind::Elastic;
-  m.strength.mu = 3.375e7;  // K + 4 mu / 3 = rho c^2 with c = 300 m/s
-  s.materials.push_back(m);
+  // K + 4 mu / 3 = rho c^2 with c = 300 m/s
+  s.materials.push_back(test::elastic("block", 1000, 4.5e7, 3.375e7));
   BodySpec b;
   b.name = "block";
   b.dx = dx;
