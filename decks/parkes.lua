@@ -5,12 +5,16 @@
 -- Rigid-perfectly-plastic theory (Parkes 1955; Jones, Structural Impact,
 -- ch. 3) gives the permanent tip deflection
 --   W_f = (2 gamma^2 m L^2 V0^2 / (3 M0)) [ln(1 + 1/(2 gamma)) + 1/(2 (1 + 2 gamma))],
--- 16.6 mm for gamma = G/(m L) = 1 and V0 = 10 m/s; the elastic-plastic
--- answer is expected below it (input energy only ~8x the elastic capacity).
+-- 16.6 mm for gamma = G/(m L) = 1 and V0 = 10 m/s. The input energy is only
+-- ~8x the elastic capacity (~2x at V0 = 5), so elasticity matters: an
+-- elastic-plastic beam model of this same problem (tools/parkes_reference.py)
+-- gives 3.3 / 18.4 / 43.1 mm at V0 = 5 / 10 / 15, not a V0^2 trend.
 --
 --   sphlua decks/parkes.lua                         AV + correction, dx = 1 mm
 --   sphlua decks/parkes.lua V0=5                    the V0^2 trend: 5, 10, 15 m/s
 --   sphlua decks/parkes.lua correction=off dx=0.002
+--   sphlua decks/parkes.lua yield=1e15 V0=1        elastic: the beam's stiffness
+--                                                  (rebound_half_period_ms)
 --
 -- The striker is modelled as a block of particles bonded to the tip
 -- (a square H x H beyond x = L, density G / H^2, steel's elastic moduli so
@@ -34,6 +38,7 @@ local p = sph.params{
   gradient_correction = false,  -- Randles-Libersky correction of the velocity gradient
   cfl = 0.3,
   t_end = 0.03,           -- cap; the deck stops itself at the elastic rebound
+  stop_at_rebound = true, -- false: run to t_end (the vibration about the permanent shape)
   snapshots = 30,
 }
 
@@ -76,7 +81,7 @@ local striker = sim:body{ name = "striker", material = striker_mat, dx = dx, ori
 -- tip deflection = mean displacement of the striker (it moves with the tip);
 -- the swing reverses when the striker's mean velocity changes sign
 local y0
-local phase, w_max, w_min, t_max = "loading", nil, nil, nil
+local phase, w_max, w_min, t_max, t_min = "loading", nil, nil, nil, nil
 sim:on_step{ every = 10, function(s)
   local y = s:mean("y", striker)
   y0 = y0 or y
@@ -88,8 +93,8 @@ sim:on_step{ every = 10, function(s)
   if phase == "loading" and vy >= 0 then
     phase, w_max, t_max = "rebound", w, s.time
   elseif phase == "rebound" and vy <= 0 then
-    w_min = w
-    s:stop("elastic rebound complete")
+    phase, w_min, t_min = "vibrating", w, s.time
+    if p.stop_at_rebound then s:stop("elastic rebound complete") end
   end
 end }
 
@@ -103,6 +108,9 @@ if w_perm then
   sim:report("tip_deflection_mm", w_perm * 1e3)
   sim:report("tip_deflection_ratio", w_perm / W_rp)
   sim:report("elastic_amplitude_mm", 0.5 * (w_max - w_min) * 1e3)
+  -- from maximum to rebound minimum: half a period of the swing (with
+  -- yield=1e15 V0=1 the elastic beam's, to compare with tools/parkes_reference.py)
+  sim:report("rebound_half_period_ms", (t_min - t_max) * 1e3)
 end
 -- where the beam yielded most: the root hinge (x near 0) or a travelling hinge
 local xs, ep = final:values("x", beam), final:values("eps_p", beam)

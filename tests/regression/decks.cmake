@@ -162,18 +162,22 @@ sphlua_deck_check("deck: taylor2d wall friction narrows the face" "taylor2d_coar
     "F.face_width < F0.face_width - 0.3" "F.ke_fraction_final < 0.01"
     "0.03 < F.friction_heat_fraction < 0.3")
 
-# P6 at dx = 2 mm (5 particles through the depth), AV off: the permanent tip
-# deflection within 30 % of the rigid-plastic 16.6 mm (measured 0.72 of it)
-# and following V0^2 from 5 to 10 m/s (measured ratio 4.2). With AV on, in
-# every form (alone, paper, conservative, MM switch), the same runs keep only
-# 0.36 of it: at five particles through the depth the AV acts at the kernel
-# scale of the bending field, where its smoothed part, which the correction
-# removes, is not its whole (README, P6).
+# P6 at dx = 2 mm (5 particles through the depth), AV off: a regression guard,
+# not a validation. The issue's criteria: the permanent tip deflection within
+# 30 % of the rigid-plastic 16.6 mm (measured 0.72 of it) and growing like
+# V0^2 from 5 to 10 m/s (measured ratio 4.2). At this resolution the elastic
+# cantilever is 2x too stiff (README, P6: half period 3.97 ms against the
+# Euler-Bernoulli 5.67 ms) and AV off's deflection rests on particle-scale
+# stress noise; with AV on it keeps only 0.36 of the rigid-plastic value.
+# The validation is the dx = 1 mm row of the README against the elastic-plastic
+# reference of tools/parkes_reference.py (18.4 mm at V0 = 10, 1.11 x
+# rigid-plastic; W(10)/W(5) = 5.5, not 4), too slow for CI (~20 min a run).
+# That reference is why "below rigid-plastic" is no longer asserted.
 set(PARKES ${PROJECT_SOURCE_DIR}/decks/parkes.lua)
 foreach(v 5 10)
   sphlua_deck_run("deck: parkes AV off at V0 = ${v}" parkes_${v} ${PARKES} dx=0.002 av=false V0=${v} snapshots=1)
 endforeach()
 sphlua_deck_check("deck: parkes tip deflection near rigid-plastic and growing with V0^2" "parkes_5;parkes_10"
   A=${ROUT}/parkes_5/summary.json B=${ROUT}/parkes_10/summary.json
-    "abs(B.tip_deflection_ratio - 1) < 0.3" "B.tip_deflection_mm < B.rigid_plastic_mm"
+    "abs(B.tip_deflection_ratio - 1) < 0.3"
     "3.4 < B.tip_deflection_mm / A.tip_deflection_mm < 4.6" "B.hinge_x_mm < 10")
