@@ -68,6 +68,8 @@ class Engine final : public Simulation, private StepView {
   void one_step();
   double next_dt() const;
   void check_state() const;
+  void diagnose_state() const;
+  [[noreturn]] void fail_at(std::size_t i, const std::string& what) const;
   void set_guards();
   // Checkpoints (api/engine_checkpoint.hpp): the whole state between two steps.
   void maybe_checkpoint();

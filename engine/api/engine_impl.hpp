@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "boundaries/mirror_planes.hpp"
+#include "diagnostics/state_scan.hpp"
 #include "boundaries/wall_friction.hpp"
 #include "io/checkpoint.hpp"
 #include "io/progress.hpp"
@@ -392,23 +393,28 @@ template <class M>
 bool finite_value(const M& m) { return m.allFinite(); }
 }  // namespace detail
 
+// Throws the RunError of a guard that fired at particle i.
 template <int D>
-void Engine<D>::check_state() const {
-  auto fail = [&](std::size_t i, const std::string& what) {
-    const std::size_t b = static_cast<std::size_t>(P_.body[i]);
-    std::ostringstream o;
-    o.precision(10);
-    o << "numerical failure at step " << step_ << ", t = " << t_ << ": particle " << (i - body_begin_[b])
-      << " of body '" << scene_.bodies[b].name << "': " << what << "; x = (";
-    for (int d = 0; d < D; ++d) o << (d ? ", " : "") << P_.x[i][d];
-    o << "), v = (";
-    for (int d = 0; d < D; ++d) o << (d ? ", " : "") << P_.v[i][d];
-    o << ")";
-    throw RunError(o.str());
-  };
-  // rho <= 0 first: it is the cause, a NaN sound speed from it the symptom.
-  // Each scan runs in parallel and names the lowest failing index, as the
-  // serial scan did (the same diagnosis for any thread count).
+void Engine<D>::fail_at(std::size_t i, const std::string& what) const {
+  const std::size_t b = static_cast<std::size_t>(P_.body[i]);
+  std::ostringstream o;
+  o.precision(10);
+  o << "numerical failure at step " << step_ << ", t = " << t_ << ": particle " << (i - body_begin_[b])
+    << " of body '" << scene_.bodies[b].name << "': " << what << "; x = (";
+  for (int d = 0; d < D; ++d) o << (d ? ", " : "") << P_.x[i][d];
+  o << "), v = (";
+  for (int d = 0; d < D; ++d) o << (d ? ", " : "") << P_.v[i][d];
+  o << ")";
+  throw RunError(o.str());
+}
+
+// The per-check scans behind check_state()'s fast path. rho <= 0 first: it
+// is the cause, a NaN sound speed from it the symptom. Each scan runs in
+// parallel and names the lowest failing index, as the serial scan did (the
+// same diagnosis for any thread count).
+template <int D>
+void Engine<D>::diagnose_state() const {
+  auto fail = [&](std::size_t i, const std::string& what) { fail_at(i, what); };
   const std::size_t n = P_.owned;
   if (const std::size_t i = first_particle_where(n, [&](std::size_t k) { return !(P_.rho[k] > 0); }); i < n) {
     std::ostringstream o;
@@ -444,6 +450,13 @@ void Engine<D>::check_state() const {
       fail(i, o.str());
     }
   }
+}
+
+template <int D>
+void Engine<D>::check_state() const {
+  // One fused pass decides whether any guard fires; only then do the scans
+  // below run, one per check, to name the field and the particle.
+  if (state_suspect(P_, domain_lo_, domain_hi_, max_speed_)) diagnose_state();
   if (!(dt_ > 0) || !std::isfinite(dt_)) {
     std::ostringstream o;
     o << "numerical failure at step " << step_ << ", t = " << t_ << ": the time step is not a positive number (dt = "
