@@ -120,7 +120,7 @@ std::string read_checkpoint_file(const std::string& path) {
   return s.str();
 }
 
-void write_file_durable(const std::string& path, const std::string& data, bool sync) {
+void write_file_durable(const std::string& path, std::string_view data, bool sync) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   auto fail = [&](const std::string& what, int err) {
     ::unlink(tmp.c_str());

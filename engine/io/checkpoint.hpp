@@ -17,6 +17,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -105,6 +106,6 @@ std::string read_checkpoint_file(const std::string& path);
 // a torn one. With `sync`, the file is fsync'ed before the rename and the
 // directory after it, so that this holds after a power loss too. Throws
 // std::runtime_error naming the path and errno's reason (disk full, permissions).
-void write_file_durable(const std::string& path, const std::string& data, bool sync = true);
+void write_file_durable(const std::string& path, std::string_view data, bool sync = true);
 
 }  // namespace sphlua

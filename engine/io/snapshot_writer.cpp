@@ -9,9 +9,11 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <set>
+#include <string_view>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -110,31 +112,79 @@ class H5Ops {
 bool valid_link_name(const std::string& s) { return !s.empty() && s != "." && s.find('/') == std::string::npos; }
 
 
-// Builds an HDF5 file in memory (the core driver, no backing store), takes
-// its image and writes that with write_file_durable: under a temporary name,
-// renamed over `path`. A reader, a kill or a full disk sees the old
-// file or the new one, never a torn one, and HDF5 itself never meets an I/O
-// error (HDF5 1.10 crashes at exit on a file whose close failed on a full
-// disk). `fill(file, h5)` writes the content.
+// The core driver's own buffer, tracked through the file-image callbacks so
+// that the finished file is written straight from it: no copy of the image
+// (H5Fget_file_image's copy was a whole file's worth of peak memory).
+struct CoreBuffer {
+  void* mem = nullptr;
+  std::size_t size = 0;
+};
+
+void* core_malloc(std::size_t size, H5FD_file_image_op_t, void* udata) {
+  auto* b = static_cast<CoreBuffer*>(udata);
+  b->mem = std::malloc(size);
+  b->size = b->mem ? size : 0;
+  return b->mem;
+}
+void* core_memcpy(void* dest, const void* src, std::size_t size, H5FD_file_image_op_t, void*) {
+  return std::memcpy(dest, src, size);
+}
+void* core_realloc(void* ptr, std::size_t size, H5FD_file_image_op_t, void* udata) {
+  auto* b = static_cast<CoreBuffer*>(udata);
+  void* x = std::realloc(ptr, size);
+  if (x) { b->mem = x; b->size = size; }
+  return x;
+}
+herr_t core_free(void* ptr, H5FD_file_image_op_t, void* udata) {
+  auto* b = static_cast<CoreBuffer*>(udata);
+  if (ptr == b->mem) { b->mem = nullptr; b->size = 0; }
+  std::free(ptr);
+  return 0;
+}
+// The property list and the driver share the one CoreBuffer (it outlives both).
+void* core_udata_copy(void* udata) { return udata; }
+herr_t core_udata_free(void*) { return 0; }
+
+// An open file's superblock says "open for writing"; H5Fget_file_image
+// clears that in its copy, and so do we in the bytes we write, so that the
+// file is byte for byte what it was with the copy (measured: the one
+// difference without this was that flag). HDF5 rewrites the superblock at
+// close, so editing the driver's buffer here is harmless.
+void clear_status_flags(unsigned char* image, std::size_t size) {
+  static const unsigned char signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+  if (size < 24 || std::memcmp(image, signature, 8) != 0) return;  // no superblock at 0: a user block, not ours
+  const unsigned version = image[8];
+  if (version <= 1) std::memset(image + 20, 0, 4);  // versions 0 and 1: 4 bytes of flags at 20
+  else image[11] = 0;                                // versions 2 and 3: 1 byte at 11
+}
+
+// Builds an HDF5 file in memory (the core driver, no backing store) and
+// writes its bytes with write_file_durable: under a temporary name, renamed
+// over `path`. A reader, a kill or a full disk sees the old file or the new
+// one, never a torn one, and HDF5 itself never meets an I/O error (HDF5 1.10
+// crashes at exit on a file whose close failed on a full disk). The bytes
+// written are the first EOA bytes of the driver's buffer after a flush:
+// exactly what H5Fget_file_image would copy out (it reads them from the
+// driver), without the copy. `fill(file, h5)` writes the content.
 template <class Fill>
 void write_h5_atomic(const std::string& path, Fill fill) {
   const H5Ops h5(path);
+  CoreBuffer buf;
   H5Handle fapl(h5.check_id(H5Pcreate(H5P_FILE_ACCESS), "cannot create file access properties"), H5Pclose);
   h5.check(H5Pset_fapl_core(fapl.get(), 1 << 20, 0), "cannot select the in-memory driver");
-  std::string image;
-  {
-    H5Handle f(h5.check_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), "cannot create the file in memory"),
-               H5Fclose);
-    fill(f.get(), h5);
-    h5.check(H5Fflush(f.get(), H5F_SCOPE_GLOBAL), "cannot flush the file in memory");
-    const ssize_t size = H5Fget_file_image(f.get(), nullptr, 0);
-    if (size <= 0) h5.fail("cannot take the file image");
-    image.resize(static_cast<std::size_t>(size));
-    if (H5Fget_file_image(f.get(), image.data(), image.size()) != size) h5.fail("cannot take the file image");
-  }
+  H5FD_file_image_callbacks_t cb{core_malloc, core_memcpy, core_realloc, core_free,
+                                 core_udata_copy, core_udata_free, &buf};
+  h5.check(H5Pset_file_image_callbacks(fapl.get(), &cb), "cannot set the in-memory driver's callbacks");
+  H5Handle f(h5.check_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), "cannot create the file in memory"),
+             H5Fclose);
+  fill(f.get(), h5);
+  h5.check(H5Fflush(f.get(), H5F_SCOPE_GLOBAL), "cannot flush the file in memory");
+  const ssize_t size = H5Fget_file_image(f.get(), nullptr, 0);  // the size only: no copy
+  if (size <= 0 || !buf.mem || static_cast<std::size_t>(size) > buf.size) h5.fail("cannot take the file image");
+  clear_status_flags(static_cast<unsigned char*>(buf.mem), static_cast<std::size_t>(size));
   // Not fsync'ed: a kill cannot tear a renamed file, and a sync per snapshot
   // would cost more than the snapshot (checkpoints are synced).
-  write_file_durable(path, image, false);
+  write_file_durable(path, std::string_view(static_cast<const char*>(buf.mem), static_cast<std::size_t>(size)), false);
 }
 
 bool snapshot_file_name(const std::string& name, long& seq) {
