@@ -24,6 +24,7 @@ local p = sph.params{
   artificial_stress = 0.3,     -- eps; 0 = off
   xsph = 0.5,                  -- eps; 0 = off
   contact = "compression-only",
+  spin = 0.0,                  -- the left ring's rim speed about its centre, over the impact speed
   dt = 0.0, cfl = 0.3,
   t_end = 4e-4,                -- separation comes after about 3e-4 s at dx = 1 mm
   snapshots = 25,
@@ -51,21 +52,77 @@ local rubber = sph.material{ name = "rubber", rho0 = p.rho0,
   eos = { kind = "linear", K = K },
   strength = { kind = "elastic", mu = mu } }
 
+-- PySPH keeps the lattice points with ri <= r < ro. Where ri and ro are
+-- multiples of dx, points lie exactly on both circles, and the lattice fill
+-- decides such a point at a copy nudged towards +x and +y (lattice.cpp): it
+-- kept the point at r = ro on each ring's -x and -y sides and dropped the
+-- one at r = ri there, so each ring had a lone particle standing out of its
+-- -x side (the left ring's back, the right ring's front) and none on its +x
+-- side. Both circles are therefore drawn a hair (1e-6 dx, far below the
+-- distance of any other lattice point from them, which is at least about
+-- dx^2 / (2 ro)) inside: every point on ri is kept, every point on ro dropped,
+-- and each ring is the mirror image of the other.
+local hair = 1e-6 * p.dx
 local function ring(cx)
-  return sph.ring{ center = { cx, 0 }, inner = p.ri, outer = p.ro }
+  return sph.ring{ center = { cx, 0 }, inner = p.ri - hair, outer = p.ro - hair }
 end
 local half = p.dx / 2
+-- spin: a glancing blow without the mirror symmetry of the head-on one (in
+-- which the two rings' errors of a non-conservative scheme cancel exactly)
+local w = p.spin * u / p.ro
 local left = sim:body{ name = "left", material = rubber, dx = p.dx, shape = ring(-p.spacing),
-  origin = { -p.spacing - p.ro - half, -p.ro - half }, velocity = { u, 0 } }
+  origin = { -p.spacing - p.ro - half, -p.ro - half },
+  velocity = function(x, y) return u - w * y, w * (x + p.spacing) end }
 local right = sim:body{ name = "right", material = rubber, dx = p.dx, shape = ring(p.spacing),
   origin = { p.spacing - p.ro - half, -p.ro - half }, velocity = { -u, 0 } }
 
+-- The set-up is mirror-symmetric about x = 0: particles of one ring with no
+-- particle of the other at their mirror image (to 1e-3 dx), both rings
+-- counted. Measured once, at the first callback (the motion keeps it).
+local function mirror_unmatched(s)
+  local q = 1e-3 * p.dx
+  local function key(x, y) return string.format("%d:%d", math.floor(x / q + 0.5), math.floor(y / q + 0.5)) end
+  local seen, n = {}, 0
+  local xl, yl = s:values("x", left), s:values("y", left)
+  for i = 1, #xl do seen[key(-xl[i], yl[i])] = true end
+  local xr, yr = s:values("x", right), s:values("y", right)
+  for i = 1, #xr do if seen[key(xr[i], yr[i])] then n = n + 1 end end
+  return #xl + #xr - 2 * n
+end
+
+-- A crack through a ring's wall: the widest empty wedge about the ring's
+-- centroid (no particle at any radius), as an arc at the ring's mid radius,
+-- in lattice spacings. An intact ring has particles at every angle (about
+-- 0.1 dx apart at dx = 0.5 mm); a crack that opens into a C shows as the
+-- width of its opening. The detached count cannot see it: the two lips of
+-- the C are still one cluster.
+local function hoop_gap(s, body)
+  local x, y = s:values("x", body), s:values("y", body)
+  local cx, cy = s:mean("x", body), s:mean("y", body)
+  local th = {}
+  for i = 1, #x do th[i] = math.atan(y[i] - cy, x[i] - cx) end
+  table.sort(th)
+  local gap = th[1] + 2 * math.pi - th[#th]
+  for i = 2, #th do gap = math.max(gap, th[i] - th[i - 1]) end
+  return gap * 0.5 * (p.ri + p.ro) / p.dx
+end
+
 -- every 10 steps: kinetic energy, contact force, fragmentation, approach speed
+-- (every 100 the hoop gap)
+local asymmetry, worst_gap = nil, { 0, 0 }
 local ke0, touched, separated_at, worst_detached, worst_cut = nil, false, nil, 0, 0
 local E0, worst_drift, worst_dp = nil, 0, 0
 local mass_u                                 -- total mass x impact speed, the momentum scale
 sim:on_step{ every = 10, function(s)
   local ke = s:kinetic_energy()
+  asymmetry = asymmetry or mirror_unmatched(s)
+  if s.step % 100 == 0 then
+    for k, b in ipairs{ left, right } do
+      local g = hoop_gap(s, b)
+      s:record(k == 1 and "hoop_gap_left" or "hoop_gap_right", g)
+      worst_gap[k] = math.max(worst_gap[k], g)
+    end
+  end
   ke0 = ke0 or ke
   E0 = E0 or s:total_energy()
   mass_u = mass_u or s:sum("m") * u
@@ -98,6 +155,9 @@ sim:report("ke_initial", ke0)
 sim:report("ke_final", ke[#ke])
 sim:report("ke_recovery", ke[#ke] / ke0)
 sim:report("max_detached_particles", worst_detached)
+sim:report("mirror_unmatched_particles", asymmetry)
+sim:report("max_hoop_gap_left_dx", worst_gap[1])
+sim:report("max_hoop_gap_right_dx", worst_gap[2])
 sim:report("max_cut_pairs_in_contact", worst_cut)
 sim:report("energy_drift_max", worst_drift)
 sim:report("momentum_drift_max", worst_dp)

@@ -80,23 +80,30 @@ sphlua_deck_check("deck: plate period within 3 % at dx 2 mm" "plate_gcf"
     "G.periods_measured >= 1" "abs(G.period_err) < 0.03" "abs(G.amplitude_first_m / 0.1154 - 1) < 0.1")
 
 # P3, coarse (dx = 1 mm), the benchmark's artificial stress eps = 0.3, to
-# 4e-4 s: the rings bounce, separate (measured at 337 us; PySPH 301 us) and
-# stay whole (no particle more than 2 dx from its ring); without artificial
+# 4e-4 s: the rings bounce, separate (measured at 300 us; PySPH 301 us) and
+# stay whole (no particle more than 2 dx from its ring, and no crack through
+# a ring's wall: hoop gap, measured 1.42 dx in both rings); without artificial
 # stress the same check must see them break up. Before the contact cut
 # tensile receding pairs one by one (continuity_pass.hpp), two particles at
 # the contact patch's edges stayed glued to the other ring during the rebound
-# (torn off at 292 us) and the rings separated only at 410 us.
+# (torn off at 292 us) and the rings separated only at 410 us. Before the
+# deck drew its circles clear of the lattice points (decks/rings.lua), the
+# left ring had a one-particle pit in its inner surface at its back, where
+# the bending puts that surface in hoop tension: it cracked there from
+# 150 us and opened into a C (hoop gap 38 dx at 4e-4 s, the right ring
+# 1.4 dx) while the detached count stayed 0, and the rings separated at 337 us.
 set(RINGS ${PROJECT_SOURCE_DIR}/decks/rings.lua)
 sphlua_deck_run("deck: rings with artificial stress" rings_as ${RINGS} dx=0.001 t_end=4e-4 snapshots=1)
 sphlua_deck_run("deck: rings without artificial stress" rings_noas ${RINGS} dx=0.001 t_end=2.5e-4 snapshots=2 artificial_stress=0)
 sphlua_deck_check("deck: rings stay whole only with artificial stress" "rings_as;rings_noas"
   AS=${ROUT}/rings_as/summary.json NO=${ROUT}/rings_noas/summary.json
     "AS.stable == 1" "AS.max_detached_particles == 0" "NO.stable == 0" "NO.max_detached_particles > 100"
-    "abs(AS.ke_initial / 124.5 - 1) < 0.01")
+    "abs(AS.ke_initial / 124.5 - 1) < 0.01" "AS.mirror_unmatched_particles == 0"
+    "AS.max_hoop_gap_left_dx < 2" "AS.max_hoop_gap_right_dx < 2" "NO.max_hoop_gap_left_dx > 2")
 sphlua_deck_check("deck: rings separate after the bounce, whole" "rings_as"
   S=${ROUT}/rings_as/summary.json
-    "S.separated == 1" "3e-4 < S.separation_time_s < 3.7e-4" "S.max_detached_particles == 0"
-    "0.4 < S.ke_recovery < 0.7" "S.energy_drift_max < 1e-4" "S.max_cut_pairs_in_contact > 0")
+    "S.separated == 1" "abs(S.separation_time_s / 3.01e-4 - 1) < 0.05" "S.max_detached_particles == 0"
+    "abs(S.ke_recovery / 0.703 - 1) < 0.1" "S.energy_drift_max < 1e-4" "S.max_cut_pairs_in_contact > 0")
 
 # P5, coarse (dx = 0.8 mm, 2,080 particles, ~3,000 steps): the copper bar
 # comes to rest with a final length within 5 % of the literature's 21.4 mm
@@ -125,12 +132,14 @@ add_test(NAME "deck: hvi without AV stops with a diagnosis (exit 3)"
 
 # Conservative correction on the rings (two bodies, contact, artificial
 # stress, XSPH; dx = 2 mm, 1.5e-4 s): momentum to round-off and total energy
-# to the integrator's accuracy (measured 3e-5, as AV alone); the paper's form
-# on the same run drifts 12 % in energy and 5e-4 in momentum, so the check
-# can tell them apart.
+# to the integrator's accuracy (measured 8e-5); the paper's form on the same
+# run drifts 13 % in energy and 8e-4 in momentum, so the check can tell them
+# apart. The left ring spins (spin=0.5): in the head-on, mirror-symmetric
+# collision the two rings' momentum errors cancel exactly (the paper's form
+# measured 5e-16 there), and the check could not fail.
 foreach(form conservative paper)
   sphlua_deck_run("deck: rings, correction form ${form}" rings_${form}
-    ${RINGS} dx=0.002 t_end=1.5e-4 correction=shaw-reid form=${form} snapshots=1)
+    ${RINGS} dx=0.002 t_end=1.5e-4 correction=shaw-reid form=${form} spin=0.5 snapshots=1)
 endforeach()
 sphlua_deck_check("deck: rings, conservative correction keeps momentum and energy" "rings_conservative;rings_paper"
   C=${ROUT}/rings_conservative/summary.json P=${ROUT}/rings_paper/summary.json
