@@ -135,7 +135,7 @@ def rings_metrics(h, run, out):
          "separated": sep is not None, "t_separation": t[sep] if sep is not None else None,
          "ke_recovery": ke[sep] / ke[0] if sep is not None else None,
          "u_left_end": h["u_left"][-1], "u_right_end": h["u_right"][-1]}
-    worst, worst_t, worst_frag = 1, 0.0, 1.0
+    worst, worst_t, worst_frag, worst_gap = 1, 0.0, 1.0, 0.0
     for f in dumps(out):
         d = load(f)
         pa, td = d["arrays"]["solid"], d["solver_data"]["t"]
@@ -147,12 +147,19 @@ def rings_metrics(h, run, out):
             g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
             nc, lab = connected_components(g, directed=False)
             frac = np.bincount(lab).max() / n
+            # a crack through the wall leaves the ring one cluster: the widest
+            # empty wedge about its centroid, at the mid radius, in dx (as
+            # decks/rings.lua's hoop gap: about 1 intact, a C opens it wide)
+            th = np.sort(np.arctan2(xy[:, 1] - xy[:, 1].mean(), xy[:, 0] - xy[:, 0].mean()))
+            gap = max(np.diff(th).max(), th[0] + 2 * np.pi - th[-1]) * 0.5 * (p["ri"] + p["ro"]) / p["dx"]
+            worst_gap = max(worst_gap, float(gap))
             if nc > worst:
                 worst, worst_t = nc, td
             worst_frag = min(worst_frag, frac)
     m.update({"intact": worst == 1, "max_clusters_per_ring": worst,
               "t_first_break": worst_t if worst > 1 else None,
-              "min_largest_cluster_fraction": float(worst_frag), "dumps_checked": len(dumps(out))})
+              "min_largest_cluster_fraction": float(worst_frag), "max_hoop_gap_dx": worst_gap,
+              "dumps_checked": len(dumps(out))})
     m["stable"] = m["intact"] and m["separated"]
     return m, {"ke": thin(t, ke), "gap": thin(t, gap)}
 
