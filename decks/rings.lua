@@ -111,7 +111,7 @@ end
 -- (every 100 the hoop gap)
 local asymmetry, worst_gap = nil, { 0, 0 }
 local ke0, touched, separated_at, worst_detached, worst_cut = nil, false, nil, 0, 0
-local E0, worst_drift, worst_dp = nil, 0, 0
+local E0, worst_drift, worst_dp, ke_separated = nil, 0, 0, nil
 local mass_u                                 -- total mass x impact speed, the momentum scale
 sim:on_step{ every = 10, function(s)
   local ke = s:kinetic_energy()
@@ -145,7 +145,9 @@ sim:on_step{ every = 10, function(s)
   -- apart: the gap between the rings wider than the kernel support (no pair
   -- left between them), and moving apart
   local gap = s:min("x", right) - s:max("x", left)
-  if touched and not separated_at and gap > 2 * p.hdx * p.dx and closing < 0 then separated_at = s.time end
+  if touched and not separated_at and gap > 2 * p.hdx * p.dx and closing < 0 then
+    separated_at, ke_separated = s.time, ke
+  end
 end }
 
 sim:run()
@@ -163,4 +165,9 @@ sim:report("energy_drift_max", worst_drift)
 sim:report("momentum_drift_max", worst_dp)
 sim:report("stable", worst_detached == 0 and 1 or 0)
 sim:report("separated", separated_at and 1 or 0)
-if separated_at then sim:report("separation_time_s", separated_at) end
+if separated_at then
+  sim:report("separation_time_s", separated_at)
+  -- PySPH's ke_recovery (tools/pysph): KE at separation; ke_recovery above is
+  -- at t_end, where the rings' vibration moves it by about +-10 %
+  sim:report("ke_at_separation", ke_separated / ke0)
+end

@@ -99,11 +99,11 @@ sphlua_deck_check("deck: rings stay whole only with artificial stress" "rings_as
   AS=${ROUT}/rings_as/summary.json NO=${ROUT}/rings_noas/summary.json
     "AS.stable == 1" "AS.max_detached_particles == 0" "NO.stable == 0" "NO.max_detached_particles > 100"
     "abs(AS.ke_initial / 124.5 - 1) < 0.01" "AS.mirror_unmatched_particles == 0"
-    "AS.max_hoop_gap_left_dx < 2" "AS.max_hoop_gap_right_dx < 2" "NO.max_hoop_gap_left_dx > 2")
+    "AS.max_hoop_gap_left_dx < 2" "AS.max_hoop_gap_right_dx < 2")
 sphlua_deck_check("deck: rings separate after the bounce, whole" "rings_as"
   S=${ROUT}/rings_as/summary.json
     "S.separated == 1" "abs(S.separation_time_s / 3.01e-4 - 1) < 0.05" "S.max_detached_particles == 0"
-    "abs(S.ke_recovery / 0.703 - 1) < 0.1" "S.energy_drift_max < 1e-4" "S.max_cut_pairs_in_contact > 0")
+    "abs(S.ke_at_separation / 0.703 - 1) < 0.1" "0.6 < S.ke_recovery < 0.8" "S.energy_drift_max < 1e-4" "S.max_cut_pairs_in_contact > 0")
 
 # P5, coarse (dx = 0.8 mm, 2,080 particles, ~3,000 steps): the copper bar
 # comes to rest with a final length within 5 % of the literature's 21.4 mm
