@@ -151,8 +151,8 @@ def rings_metrics(h, run, out):
             # empty wedge about its centroid, at the mid radius, in dx (as
             # decks/rings.lua's hoop gap: about 1 intact, a C opens it wide)
             th = np.sort(np.arctan2(xy[:, 1] - xy[:, 1].mean(), xy[:, 0] - xy[:, 0].mean()))
-            gap = max(np.diff(th).max(), th[0] + 2 * np.pi - th[-1]) * 0.5 * (p["ri"] + p["ro"]) / p["dx"]
-            worst_gap = max(worst_gap, float(gap))
+            hoop = max(np.diff(th).max(), th[0] + 2 * np.pi - th[-1]) * 0.5 * (p["ri"] + p["ro"]) / p["dx"]
+            worst_gap = max(worst_gap, float(hoop))
             if nc > worst:
                 worst, worst_t = nc, td
             worst_frag = min(worst_frag, frac)
