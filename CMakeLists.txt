@@ -56,7 +56,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lua/CMakeLists.txt)
 endif()
 
 include(CTest)
-if(BUILD_TESTING)
+# A build with effects compiled out (SPHLUA_WITHOUT, engine/CMakeLists.txt)
+# is a benchmark's baseline: the suite needs every effect, so it is not built.
+if(BUILD_TESTING AND NOT SPHLUA_WITHOUT)
   add_subdirectory(tests)
 endif()
 if(SPHLUA_FUZZ)

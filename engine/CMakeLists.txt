@@ -6,6 +6,26 @@ target_link_libraries(sphlua_engine
   PUBLIC Eigen3::Eigen
   PRIVATE hdf5::hdf5 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(sphlua_engine PUBLIC SPHLUA_VERSION="${PROJECT_VERSION}")
+
+# SPHLUA_WITHOUT="viscosity;xsph;...": a build with those effects compiled out
+# (pipeline/compiled_effects.hpp; the order below is its bit order). It exists
+# to measure what a disabled effect costs in the full build
+# (tools/bench --cases disabled --lean-exe BUILD/sphlua); its tests are not run.
+set(SPHLUA_WITHOUT "" CACHE STRING
+  "effects compiled out of the engine: strength;viscosity;correction;artificial_stress;xsph;contact;friction")
+set(sphlua_effects strength viscosity correction artificial_stress xsph contact friction)
+set(sphlua_stripped 0)
+foreach(effect IN LISTS SPHLUA_WITHOUT)
+  list(FIND sphlua_effects "${effect}" bit)
+  if(bit LESS 0)
+    message(FATAL_ERROR "SPHLUA_WITHOUT: unknown effect '${effect}' (known: ${sphlua_effects})")
+  endif()
+  math(EXPR sphlua_stripped "${sphlua_stripped} | (1 << ${bit})")
+endforeach()
+if(NOT sphlua_stripped EQUAL 0)
+  target_compile_definitions(sphlua_engine PUBLIC SPHLUA_STRIPPED_EFFECTS=${sphlua_stripped}u)
+  message(STATUS "sphlua: effects compiled out: ${SPHLUA_WITHOUT}")
+endif()
 if(OpenMP_CXX_FOUND)
   target_link_libraries(sphlua_engine PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -38,6 +38,7 @@
 #include "physics/plane_stress.hpp"
 #include "physics/work_pass.hpp"
 #include "physics/xsph_pass.hpp"
+#include "pipeline/compiled_effects.hpp"
 #include "pipeline/dispatch.hpp"
 
 namespace sphlua {
@@ -121,6 +122,16 @@ void Engine<D>::build_particles() {
       throw SceneError("friction", "plane '" + pl.name + "': friction applies to a free-slip wall (a no-slip wall already holds its particles)");
     if (pl.friction > 0) fs.friction = true;
   }
+  // A build without some effects (pipeline/compiled_effects.hpp) refuses a
+  // scene that needs one here, before anything is allocated.
+  effect_switch<Effect::Strength, SceneError>(fs.strength, "strength");
+  effect_switch<Effect::Viscosity, SceneError>(fs.viscosity, "viscosity");
+  effect_switch<Effect::Correction, SceneError>(fs.correction, "correction");
+  effect_switch<Effect::ArtificialStress, SceneError>(fs.artificial_stress, "artificial_stress");
+  effect_switch<Effect::Xsph, SceneError>(fs.xsph, "xsph");
+  effect_switch<Effect::Friction, SceneError>(fs.friction, "friction");
+  effect_switch<Effect::Contact, SceneError>(scene_.bodies.size() > 1 && scene_.contact == ContactMode::CompressionOnly,
+                                             "contact");
   if (scene_.gradient_correction && !fs.strength)
     throw SceneError("gradient_correction",
                      "the kernel-gradient correction acts on the velocity gradient, which only a material with strength uses");
@@ -157,12 +168,16 @@ void Engine<D>::build_pipeline() {
 template <int D>
 template <class K>
 void Engine<D>::build_pipeline_with() {
-  const bool strength = P_.fields.strength;
-  const bool av = scene_.viscosity.enabled;
+  // Each switch is a bool, or std::false_type for an effect this build does
+  // not contain (then only its "off" passes are instantiated).
+  const auto strength = effect_switch<Effect::Strength, SceneError>(P_.fields.strength, "strength");
+  const auto av = effect_switch<Effect::Viscosity, SceneError>(scene_.viscosity.enabled, "viscosity");
   const bool multibody = scene_.bodies.size() > 1;
-  const bool contact = multibody && scene_.contact == ContactMode::CompressionOnly;
+  const auto contact =
+      effect_switch<Effect::Contact, SceneError>(multibody && scene_.contact == ContactMode::CompressionOnly, "contact");
   const bool correction = P_.fields.correction;
-  const bool art = P_.fields.artificial_stress;
+  const auto art = effect_switch<Effect::ArtificialStress, SceneError>(P_.fields.artificial_stress, "artificial_stress");
+  const auto xsph = effect_switch<Effect::Xsph, SceneError>(P_.fields.xsph, "xsph");
   // The leapfrog books the work of the old forces on old pairs (Stage::Work);
   // the predictor-corrector has no such pass: each evaluation books its own.
   const bool leapfrog = scene_.integrator == IntegratorKind::Leapfrog;
@@ -193,7 +208,7 @@ void Engine<D>::build_pipeline_with() {
     store = leapfrog;
   }
   // XSPH is fused into the leapfrog's work pass (same old pairs, same velocity).
-  const bool xsph_fused = P_.fields.xsph && leapfrog;
+  const auto xsph_fused = switch_and(xsph, leapfrog);
   if (leapfrog)
     pipe_.add(dispatch_bools([&]<bool A, bool S, bool R, bool C, bool W, bool V, bool St, bool X>() -> PassPtr {
       if constexpr ((R && !S) || (W && !A) || (St && !kStoreCompiled<D>)) return nullptr;
@@ -211,7 +226,8 @@ void Engine<D>::build_pipeline_with() {
   // after the continuity pass, which decides the contact activity of this
   // evaluation's pairs (XSPH skips inactive pairs; before, it read the last
   // evaluation's activity, indexed for another pair list)
-  if (P_.fields.xsph && !leapfrog) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps, Stage::Pair1));
+  if constexpr (effect_compiled(Effect::Xsph))
+    if (P_.fields.xsph && !leapfrog) pipe_.add(std::make_unique<XsphPass<D>>(scene_.xsph.eps, Stage::Pair1));
 
   // Point passes: one per material, each with its model as a template argument.
   for (std::size_t mi = 0; mi < scene_.materials.size(); ++mi) {
@@ -226,9 +242,11 @@ void Engine<D>::build_pipeline_with() {
     // stress (2-D option) has its own pass that also solves d_zz.
     auto add_strength = [&](auto yield) {
       using Y = decltype(yield);
-      if constexpr (D == 2)
-        if (P_.fields.plane_stress) { pipe_.add(std::make_unique<PlaneStressPass<Y>>(mat.name, mu, yield, idx)); return; }
-      pipe_.add(std::make_unique<StrengthPass<D, Y>>(mat.name, mu, yield, idx));
+      if constexpr (effect_compiled(Effect::Strength)) {
+        if constexpr (D == 2)
+          if (P_.fields.plane_stress) { pipe_.add(std::make_unique<PlaneStressPass<Y>>(mat.name, mu, yield, idx)); return; }
+        pipe_.add(std::make_unique<StrengthPass<D, Y>>(mat.name, mu, yield, idx));
+      }
     };
     if (st.kind == StrengthKind::Elastic) add_strength(NoYield{});
     else if (st.kind == StrengthKind::VonMises && st.hardening == 0.0) add_strength(PerfectPlasticity{st.yield});
@@ -243,7 +261,8 @@ void Engine<D>::build_pipeline_with() {
     }, make_eos(mat));
   }
 
-  if (art) pipe_.add(std::make_unique<ArtificialStressPass<D>>(scene_.artificial_stress.eps));
+  if constexpr (effect_compiled(Effect::ArtificialStress))
+    if (art) pipe_.add(std::make_unique<ArtificialStressPass<D>>(scene_.artificial_stress.eps));
   if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::State));
   const bool sw = P_.fields.av_switch;
   if (sw && scene_.viscosity.av_switch == AvSwitch::MorrisMonaghan)
@@ -261,7 +280,8 @@ void Engine<D>::build_pipeline_with() {
   if (g.squaredNorm() > 0) pipe_.add(std::make_unique<BodyForcePass<D>>(g));
 
   if (correction && mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::Viscosity));
-  if (correction) {
+  if constexpr (!effect_compiled(Effect::Correction)) {
+  } else if (correction) {
     const Real lambda = scene_.correction.lambda;
     pipe_.add(dispatch_bools([&]<bool C>() -> PassPtr {
       switch (scene_.correction.form) {
@@ -279,11 +299,12 @@ void Engine<D>::build_pipeline_with() {
     notes_.push_back("correction requested but viscosity is off: there is no AV to correct, no correction pass");
   // Friction last: it needs the wall's normal force (the momentum pass's pair
   // forces) and the tangential force of everything else.
-  if (P_.fields.friction)
-    pipe_.add(dispatch_bools([&]<bool A, bool R, bool W, bool V>() -> PassPtr {
-      if constexpr (W && !A) return nullptr;
-      else return std::make_unique<WallFrictionPass<D, A, R, W, V>>(mirror, vp, asw);
-    }, av, art, sw, volume));
+  if constexpr (effect_compiled(Effect::Friction))
+    if (P_.fields.friction)
+      pipe_.add(dispatch_bools([&]<bool A, bool R, bool W, bool V>() -> PassPtr {
+        if constexpr (W && !A) return nullptr;
+        else return std::make_unique<WallFrictionPass<D, A, R, W, V>>(mirror, vp, asw);
+      }, av, art, sw, volume));
   if (multibody && !contact)
     notes_.push_back("contact = continuum: bodies interact as one continuum and can stick in tension");
 }

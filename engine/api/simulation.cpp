@@ -5,10 +5,25 @@
 
 #include "api/engine.hpp"
 #include "materials/eos.hpp"
+#include "pipeline/compiled_effects.hpp"
 
 namespace sphlua {
 
-const char* version() { return SPHLUA_VERSION; }
+// A build with effects compiled out says so (pipeline/compiled_effects.hpp).
+const char* version() {
+  static const std::string v = [] {
+    std::string s = SPHLUA_VERSION, out;
+    for (Effect e : {Effect::Strength, Effect::Viscosity, Effect::Correction, Effect::ArtificialStress, Effect::Xsph,
+                     Effect::Contact, Effect::Friction})
+      if (!effect_compiled(e)) {
+        if (!out.empty()) out.append(", ");
+        out.append(effect_cmake_name(e));
+      }
+    if (!out.empty()) s.append(" (built without ").append(out).append(")");
+    return s;
+  }();
+  return v.c_str();
+}
 
 namespace {
 
