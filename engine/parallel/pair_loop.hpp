@@ -8,6 +8,7 @@
 // policy) W and grad W are read from a PairStore filled by an earlier pass.
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 #include "neighbors/pair_list.hpp"
@@ -56,6 +57,87 @@ void ensure_geometry(const PairList<D>& pl, PairStore<D>& st) {
   st.F.resize(pl.slots());
   for_each_pair(pl, [&](std::size_t k, const Pair<D>& pr) { st.W[k] = pr.W; st.F[k] = pr.F; });
   st.geometry = true;
+}
+
+// ---- Row loops ----
+// A row is one particle i and its pairs (i, j), j > i, in slot order. The
+// hot passes give a row functor r with
+//   r.begin(i) -> acc    (i's sums so far, and whatever of i it keeps),
+//   r.pair(acc, k, pair) per pair of the row, adding to acc for i and to
+//                        the arrays for j,
+//   r.end(i, acc)        (stores i's sums back),
+// so that i's sums stay in registers along its row instead of a load and a
+// store per pair. Bitwise the same as the per-pair loops: j != i in i's row,
+// so i's sums receive the same additions in the same order, only held
+// elsewhere in between. The row functor and the geometry are copied into the
+// flattened row function, where the compiler can keep their pointers out of
+// memory that a store could change (particles/particle_view.hpp says why).
+
+// The geometry of slot k from W and F kept in a PairStore: the subtraction
+// of PairList::stored_pair(), so bitwise its pair. x: the positions the list
+// was last updated with (the particles' x).
+template <int D>
+struct StoredGeometry {
+  const typename Dim<D>::Vec* x;
+  const Real* W;
+  const Real* F;
+  Pair<D> operator()(std::size_t k, int i, int j) const { return {i, j, W[k], F[k], x[i] - x[j]}; }
+};
+
+// The kernel's geometry: the arithmetic of PairList::pair<K>(), so bitwise its
+// pair. x, h: the positions and smoothing lengths the list was last updated with.
+template <int D, class K>
+struct KernelGeometry {
+  const typename Dim<D>::Vec* x;
+  const Real* h;
+  Pair<D> operator()(std::size_t, int i, int j) const {
+    const typename Dim<D>::Vec xij = x[i] - x[j];
+    const Real r = std::sqrt(xij.squaredNorm());
+    const Real hij = 0.5 * (h[i] + h[j]);
+    Real W, F;
+    K::W_F(r, hij, W, F);
+    return {i, j, W, F, xij};
+  }
+};
+
+template <int D, class G, class R>
+[[gnu::flatten]] void near_rows(const PairList<D>& pl, std::size_t i0, std::size_t i1, const G& geom0, const R& row0) {
+  const G geom = geom0;
+  const R row = row0;
+  for (std::size_t i = i0; i < i1; ++i) {
+    auto acc = row.begin(i);
+    pl.visit_near_with(i, geom, [&](std::size_t k, const Pair<D>& pr) { row.pair(acc, k, pr); });
+    row.end(i, acc);
+  }
+}
+
+// Most particles have no far pair: a row is opened at its first one.
+template <int D, class G, class R>
+[[gnu::flatten]] void far_rows(const PairList<D>& pl, std::size_t owned, const G& geom0, const R& row0) {
+  const G geom = geom0;
+  const R row = row0;
+  for (std::size_t i = 0; i < owned; ++i) {
+    decltype(row.begin(i)) acc{};
+    bool open = false;
+    pl.visit_far_with(i, geom, [&](std::size_t k, const Pair<D>& pr) {
+      if (!open) { acc = row.begin(i); open = true; }
+      row.pair(acc, k, pr);
+    });
+    if (open) row.end(i, acc);
+  }
+}
+
+// Every pair, by rows, in the order and with the threading of for_each_pair_with.
+template <int D, class G, class R>
+void for_each_row_with(const PairList<D>& pl, const G& geom, const R& row) {
+  const long nb = static_cast<long>(pl.blocks());
+  const std::size_t bs = pl.block_size(), owned = pl.owned();
+  for (long phase = 0; phase < 2; ++phase) {
+#pragma omp parallel for schedule(dynamic, 1) if (nb > 2)
+    for (long b = phase; b < nb; b += 2)
+      near_rows(pl, b * bs, std::min(owned, (b + 1) * bs), geom, row);
+  }
+  far_rows(pl, owned, geom, row);
 }
 
 // f(i) for i in [0, n), statically split: for loops whose iterations are independent.

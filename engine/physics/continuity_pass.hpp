@@ -30,6 +30,7 @@
 // Reads: x, v, m, rho, h, body, body_pair_force, (p, S). Writes: drho, (L), (active, contact_closed, cut_pairs),
 // (store: W, F per pair slot).
 #pragma once
+#include "particles/particle_view.hpp"
 #include "physics/stress.hpp"
 #include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
@@ -53,7 +54,6 @@ class ContinuityPass final : public Pass<D> {
   }
 
   void run(StepContext<D>& ctx) override {
-    using Vec = typename Dim<D>::Vec;
     auto& P = ctx.P;
     const std::size_t n = P.size();
     // m/rho per particle, once: the same division the pair terms took per
@@ -64,48 +64,79 @@ class ContinuityPass final : public Pass<D> {
       if constexpr (Strength) P.L[i].setZero();
       if constexpr (Strength || Volume) vol_[i] = P.m[i] / P.rho[i];
     });
-    [[maybe_unused]] const Real* vol = vol_.data();
+    const Real* vol = vol_.data();
     if constexpr (Contact) decide_contact(ctx);
-    [[maybe_unused]] Real* Wk = nullptr;
-    [[maybe_unused]] Real* Fk = nullptr;
+    Real* Wk = nullptr;
+    Real* Fk = nullptr;
     if constexpr (Store) {
       ctx.store->W.resize(ctx.pairs.slots());
       ctx.store->F.resize(ctx.pairs.slots());
       Wk = ctx.store->W.data();
       Fk = ctx.store->F.data();
     }
-
-    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
-      if constexpr (Store) { Wk[k] = pr.W; Fk[k] = pr.F; }
-      if constexpr (Contact) if (!ctx.active[k]) return;
-      const int i = pr.i, j = pr.j;
-      const Vec g = pr.F * pr.xij;
-      const Vec vij = P.v[i] - P.v[j];
-      const Real vdw = vij.dot(g);
-      if constexpr (Volume) {
-        P.drho[i] += vol[j] * vdw;
-        P.drho[j] += vol[i] * vdw;
-      } else {
-        P.drho[i] += P.m[j] * vdw;
-        P.drho[j] += P.m[i] * vdw;
-      }
-      if constexpr (Strength) {
-        const typename Dim<D>::Mat vg = vij * g.transpose();
-        P.L[i] -= vol[j] * vg;
-        P.L[j] -= vol[i] * vg;
-      }
+    const Row row{ParticleView<D>(P), vol, P.drho.data(), P.L.data(), Wk, Fk, ctx.active.data()};
+    ctx.pairs.with_kernel([&]<class K>(K) {
+      for_each_row_with(ctx.pairs, KernelGeometry<D, K>{P.x.data(), P.h.data()}, row);
     });
     if constexpr (Volume) volume_scale(ctx);
     if constexpr (Store) ctx.store->geometry = true;
   }
 
  private:
+  using Vec = typename Dim<D>::Vec;
+  using Mat = typename Dim<D>::Mat;
+
+  // The pair sums by rows (parallel/pair_loop.hpp), i's sums in Acc.
+  struct Row {
+    ParticleView<D> P;
+    const Real* vol;
+    Real* drho;
+    Mat* L;
+    Real* Wk;  // Store: W and F per slot
+    Real* Fk;
+    const unsigned char* active;
+
+    struct Acc {
+      Real drho;
+      Mat L;
+    };
+    Acc begin(std::size_t i) const {
+      Acc acc;
+      acc.drho = drho[i];
+      if constexpr (Strength) acc.L = L[i];
+      return acc;
+    }
+    void end(std::size_t i, const Acc& acc) const {
+      drho[i] = acc.drho;
+      if constexpr (Strength) L[i] = acc.L;
+    }
+    void pair(Acc& acc, std::size_t k, const Pair<D>& pr) const {
+      if constexpr (Store) { Wk[k] = pr.W; Fk[k] = pr.F; }
+      if constexpr (Contact) if (!active[k]) return;
+      const int i = pr.i, j = pr.j;
+      const Vec g = pr.F * pr.xij;
+      const Vec vij = P.v[i] - P.v[j];
+      const Real vdw = vij.dot(g);
+      if constexpr (Volume) {
+        acc.drho += vol[j] * vdw;
+        drho[j] += vol[i] * vdw;
+      } else {
+        acc.drho += P.m[j] * vdw;
+        drho[j] += P.m[i] * vdw;
+      }
+      if constexpr (Strength) {
+        const Mat vg = vij * g.transpose();
+        acc.L -= vol[j] * vg;
+        L[j] -= vol[i] * vg;
+      }
+    }
+  };
+
   void volume_scale(StepContext<D>& ctx) {
     auto& P = ctx.P;
     for_each_particle(P.size(), [&](std::size_t i) { P.drho[i] *= P.rho[i]; });
   }
   void decide_contact(StepContext<D>& ctx) {
-    using Vec = typename Dim<D>::Vec;
     const auto& P = ctx.P;
     const int nb = ctx.bodies;
     // open the contacts whose net force has turned tensile
@@ -169,7 +200,6 @@ class ContinuityPass final : public Pass<D> {
   // The pair's stress force pulls i towards j: x_ij . (w_i + w_j) . x_ij > 0
   // with w the momentum equation's stress weight (grad_i W = F x_ij, F < 0).
   static bool pulls(const Particles<D>& P, const Pair<D>& pr) {
-    using Mat = typename Dim<D>::Mat;
     const Mat w = stress_weight<D, Strength, Volume>(P, pr.i) + stress_weight<D, Strength, Volume>(P, pr.j);
     return pr.xij.dot(w * pr.xij) > 0;
   }

@@ -29,7 +29,10 @@
 // stress_weight (scratch), (a_av, de_av, mu_max, v_work), body_force.
 #pragma once
 #include <cmath>
+#include <type_traits>
+#include <vector>
 
+#include "particles/particle_view.hpp"
 #include "physics/stress.hpp"
 #include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
@@ -69,9 +72,10 @@ struct PairForce {
   bool viscous = false;
 };
 
-template <int D, bool AV, bool ArtStress, bool Switch, bool Volume>
-[[gnu::always_inline]] inline PairForce<D> pair_force(const Particles<D>& P, const std::vector<typename Dim<D>::Mat>& sr2,
-                               const std::vector<typename Dim<D>::Vec>& v, const Pair<D>& pr,
+// PV: Particles<D> or ParticleView<D>; SR2, VA: the stress weights and the
+// velocities, vectors or pointers (the same values either way).
+template <int D, bool AV, bool ArtStress, bool Switch, bool Volume, class PV, class SR2, class VA>
+[[gnu::always_inline]] inline PairForce<D> pair_force(const PV& P, const SR2& sr2, const VA& v, const Pair<D>& pr,
                                const typename Dim<D>::Vec& g, const ViscosityParams& av,
                                const ArtificialStressWeight<D>& asw, Real eta2) {
   using Vec = typename Dim<D>::Vec;
@@ -138,6 +142,9 @@ class MomentumPass final : public Pass<D> {
     const std::size_t n = P.size();
     auto& sr2 = ctx.stress_weight;
     sr2.resize(n);
+    // hydrodynamic: the scalar weights for the pair loop (stress.hpp); the
+    // matrices stay filled for wall friction, which reads them
+    if constexpr (!Strength) pw_.resize(n);
     // the velocity this pass sees, for the work pass's AV on the next step
     const bool keep_v = AV && !P.v_work.empty();
     for_each_particle(n, [&](std::size_t i) {
@@ -145,6 +152,7 @@ class MomentumPass final : public Pass<D> {
       P.de_new[i] = 0.0;
       P.de[i] = 0.0;
       sr2[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
+      if constexpr (!Strength) pw_[i] = pressure_weight<D, Volume>(P, static_cast<int>(i));
       if constexpr (AV) {
         P.a_av[i].setZero(); P.de_av[i] = 0.0; P.mu_max[i] = 0.0;
         if (keep_v) P.v_work[i] = P.v[i];
@@ -159,68 +167,113 @@ class MomentumPass final : public Pass<D> {
       ensure_geometry(ctx.pairs, st);
       st.f.resize(ctx.pairs.slots());
       st.split.resize(ctx.pairs.slots());
-      accumulate(ctx, [&](auto&& f) { for_each_stored_pair(ctx.pairs, st, f); });
+      for_each_row_with(ctx.pairs, StoredGeometry<D>{P.x.data(), st.W.data(), st.F.data()}, row(ctx));
       st.forces = true;
     } else {
-      accumulate(ctx, [&](auto&& f) { for_each_pair(ctx.pairs, f); });
+      ctx.pairs.with_kernel([&]<class K>(K) {
+        for_each_row_with(ctx.pairs, KernelGeometry<D, K>{P.x.data(), P.h.data()}, row(ctx));
+      });
     }
   }
 
  private:
-  // The pair sums, over the pairs that `loop` visits (Store: each force kept).
-  template <class Loop>
-  void accumulate(StepContext<D>& ctx, Loop&& loop) {
-    using Vec = typename Dim<D>::Vec;
-    auto& P = ctx.P;
-    auto& sr2 = ctx.stress_weight;
-    [[maybe_unused]] Vec* fk = nullptr;
-    [[maybe_unused]] Vec* sk = nullptr;
-    if constexpr (Store) { fk = ctx.store->f.data(); sk = ctx.store->split.data(); }
-    const Real eta2 = av_.eta * av_.eta;
+  using Vec = typename Dim<D>::Vec;
+  using Mat = typename Dim<D>::Mat;
 
-    // Pairs between bodies are far pairs (pair_list.hpp), run serially: the
-    // per-body force sums below need no lock.
-    loop([&](std::size_t k, const Pair<D>& pr) {
-      if constexpr (Contact) if (!ctx.active[k]) return;
+  // The pair sums by rows (parallel/pair_loop.hpp): i's sums in Acc.
+  // Pairs between bodies are far pairs (pair_list.hpp), run serially: the
+  // per-body force sums need no lock.
+  // the stress weight of a particle: sigma/rho^2 (or sigma), or its scalar without strength
+  using Weight = std::conditional_t<Strength, Mat, Real>;
+  struct Row {
+    ParticleView<D> P;
+    const Weight* sr2;
+    Vec* a;
+    Real* de_new;
+    Vec* a_av;
+    Real* de_av;
+    Real* mu_max;
+    Vec* fk;  // Store: the pair force per slot
+    Vec* sk;  // Store: fi - fj per slot
+    const unsigned char* active;
+    Vec* body_force;
+    Vec* body_pair_force;
+    int bodies;
+    ViscosityParams av;
+    ArtificialStressWeight<D> asw;
+    Real eta2;
+
+    struct Acc {
+      Vec a, a_av;
+      Real de_new, de_av, mu_max;
+    };
+    Acc begin(std::size_t i) const {
+      Acc acc;
+      acc.a = a[i];
+      acc.de_new = de_new[i];
+      if constexpr (AV) { acc.a_av = a_av[i]; acc.de_av = de_av[i]; acc.mu_max = mu_max[i]; }
+      return acc;
+    }
+    void end(std::size_t i, const Acc& acc) const {
+      a[i] = acc.a;
+      de_new[i] = acc.de_new;
+      if constexpr (AV) { a_av[i] = acc.a_av; de_av[i] = acc.de_av; mu_max[i] = acc.mu_max; }
+    }
+    void pair(Acc& acc, std::size_t k, const Pair<D>& pr) const {
+      if constexpr (Contact) if (!active[k]) return;
       const int i = pr.i, j = pr.j;
       const Vec g = pr.F * pr.xij;
       const Vec vij = P.v[i] - P.v[j];
       const Real vdw = vij.dot(g);
-      const PairForce<D> pf = pair_force<D, AV, ArtStress, Switch, Volume>(P, sr2, P.v, pr, g, av_, asw_, eta2);
+      const PairForce<D> pf = pair_force<D, AV, ArtStress, Switch, Volume>(P, sr2, P.v, pr, g, av, asw, eta2);
       if constexpr (AV) {
         if (pf.viscous) {
           const Vec fa = -pf.Pi * g;
-          P.a_av[i] += P.m[j] * fa;
-          P.a_av[j] -= P.m[i] * fa;
+          acc.a_av += P.m[j] * fa;
+          a_av[j] -= P.m[i] * fa;
           const Real ea = 0.5 * pf.Pi * vdw;
-          P.de_av[i] += P.m[j] * ea;
-          P.de_av[j] += P.m[i] * ea;
-          P.mu_max[i] = std::max(P.mu_max[i], -pf.mu);
-          P.mu_max[j] = std::max(P.mu_max[j], -pf.mu);
+          acc.de_av += P.m[j] * ea;
+          de_av[j] += P.m[i] * ea;
+          acc.mu_max = std::max(acc.mu_max, -pf.mu);
+          mu_max[j] = std::max(mu_max[j], -pf.mu);
         }
       }
       if constexpr (Store) { fk[k] = pf.f; sk[k] = pf.fi - pf.fj; }
       const Vec& f = pf.f;
-      P.a[i] += P.m[j] * f;
-      P.a[j] -= P.m[i] * f;
+      acc.a += P.m[j] * f;
+      a[j] -= P.m[i] * f;
       const Real pw = -0.5 * vij.dot(pf.fshared);
-      P.de_new[i] += P.m[j] * (pw - vij.dot(pf.fi));
-      P.de_new[j] += P.m[i] * (pw - vij.dot(pf.fj));
+      acc.de_new += P.m[j] * (pw - vij.dot(pf.fi));
+      de_new[j] += P.m[i] * (pw - vij.dot(pf.fj));
       if constexpr (MultiBody) {
         if (P.body[i] != P.body[j]) {
           const Vec fij = P.m[i] * P.m[j] * f;
           const int bi = P.body[i], bj = P.body[j];
-          ctx.body_force[bi] += fij;
-          ctx.body_force[bj] -= fij;
-          ctx.body_pair_force[bi * ctx.bodies + bj] += fij;
-          ctx.body_pair_force[bj * ctx.bodies + bi] -= fij;
+          body_force[bi] += fij;
+          body_force[bj] -= fij;
+          body_pair_force[bi * bodies + bj] += fij;
+          body_pair_force[bj * bodies + bi] -= fij;
         }
       }
-    });
+    }
+  };
+
+  Row row(StepContext<D>& ctx) const {
+    auto& P = ctx.P;
+    Vec* fk = nullptr;
+    Vec* sk = nullptr;
+    if constexpr (Store) { fk = ctx.store->f.data(); sk = ctx.store->split.data(); }
+    const Weight* w;
+    if constexpr (Strength) w = ctx.stress_weight.data();
+    else w = pw_.data();
+    return Row{ParticleView<D>(P), w, P.a.data(), P.de_new.data(), P.a_av.data(),
+               P.de_av.data(), P.mu_max.data(), fk, sk, ctx.active.data(), ctx.body_force.data(),
+               ctx.body_pair_force.data(), ctx.bodies, av_, asw_, av_.eta * av_.eta};
   }
 
   ViscosityParams av_;
   ArtificialStressWeight<D> asw_;
+  std::vector<Real> pw_;  // hydrodynamic: the scalar stress weights (scratch)
 };
 
 }  // namespace sphlua

@@ -28,8 +28,21 @@ inline typename Dim<D>::Mat stress_weight(const Particles<D>& P, int i) {
   else return cauchy_stress<D, Strength>(P, i) / (P.rho[i] * P.rho[i]);
 }
 
+// Without strength sigma = -P I, and the stress weight is that scalar times
+// I: -P_i / rho_i^2 (mass form) or -P_i (volume form), the diagonal of
+// stress_weight() by the same operations. A pair term takes s_i g, two
+// products where the matrix took four and two sums, and equal to them
+// (the off-diagonal products are zeros; only the sign of a zero result can
+// differ).
 template <int D, bool Volume>
-inline Real pair_stress_scale(const Particles<D>& P, int i, int j) {
+inline Real pressure_weight(const Particles<D>& P, int i) {
+  if constexpr (Volume) return -P.p[i];
+  else return -P.p[i] / (P.rho[i] * P.rho[i]);
+}
+
+// PV: Particles<D> or ParticleView<D>.
+template <int D, bool Volume, class PV>
+inline Real pair_stress_scale(const PV& P, int i, int j) {
   if constexpr (Volume) return 1.0 / (P.rho[i] * P.rho[j]);
   else { (void)P; (void)i; (void)j; return 1.0; }
 }

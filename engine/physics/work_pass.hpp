@@ -25,6 +25,10 @@
 // Reads: v, v_work, m, rho, p, S, c, h, (R, alpha_av, active, store). Writes:
 // de_old, (v_xsph), stress_weight (scratch).
 #pragma once
+#include <type_traits>
+#include <vector>
+
+#include "particles/particle_view.hpp"
 #include "physics/momentum_pass.hpp"
 #include "physics/stress.hpp"
 #include "parallel/pair_loop.hpp"
@@ -54,57 +58,111 @@ class WorkPass final : public Pass<D> {
   void run(StepContext<D>& ctx) override {
     auto& P = ctx.P;
     const std::size_t n = P.size();
-    // the stress weights only for recomputing forces
+    // the stress weights only for recomputing forces (the scalar ones without
+    // strength, as the momentum pass takes them: stress.hpp)
     bool recompute = true;
     if constexpr (Store) recompute = !ctx.store->forces;
     auto& sr2 = ctx.stress_weight;
-    if (recompute) sr2.resize(n);
+    if (recompute) {
+      if constexpr (Strength) sr2.resize(n);
+      else pw_.resize(n);
+    }
     for_each_particle(n, [&](std::size_t i) {
       P.de_old[i] = 0.0;
       if constexpr (Xsph) P.v_xsph[i].setZero();
-      if (recompute) sr2[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
+      if (recompute) {
+        if constexpr (Strength) sr2[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
+        else pw_[i] = pressure_weight<D, Volume>(P, static_cast<int>(i));
+      }
     });
     if constexpr (Store) {
       PairStore<D>& st = *ctx.store;
       ensure_geometry(ctx.pairs, st);
       if (!st.forces) refill_forces(ctx, st);
-      const auto* fk = st.f.data();
-      const auto* sk = st.split.data();
-      for_each_stored_pair(ctx.pairs, st, [&](std::size_t k, const Pair<D>& pr) {
-        if constexpr (Contact) if (!ctx.active[k]) return;
-        book(P, pr, fk[k], sk[k]);
-      });
+      for_each_row_with(ctx.pairs, StoredGeometry<D>{P.x.data(), st.W.data(), st.F.data()}, row<true>(ctx));
     } else {
-      const Real eta2 = av_.eta * av_.eta;
-      const auto& v_av = AV ? P.v_work : P.v;
-      for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
-        if constexpr (Contact) if (!ctx.active[k]) return;
-        const typename Dim<D>::Vec g = pr.F * pr.xij;
-        const PairForce<D> pf = pair_force<D, AV, ArtStress, Switch, Volume>(P, sr2, v_av, pr, g, av_, asw_, eta2);
-        book(P, pr, pf.f, pf.fi - pf.fj);
+      ctx.pairs.with_kernel([&]<class K>(K) {
+        for_each_row_with(ctx.pairs, KernelGeometry<D, K>{P.x.data(), P.h.data()}, row<false>(ctx));
       });
     }
   }
 
  private:
   using Vec = typename Dim<D>::Vec;
+  using Mat = typename Dim<D>::Mat;
+  using Weight = std::conditional_t<Strength, Mat, Real>;  // as in MomentumPass
 
-  // With f_ij the old force and d_ij = f_i - f_j the difference of its two
-  // own-stress parts, each particle's share of the work on the new velocity
-  // is -1/2 v_ij . (f_ij +- d_ij) (own stress whole, the rest halved, as
-  // momentum_pass.hpp books it); and the XSPH sum.
-  [[gnu::always_inline]] inline void book(Particles<D>& P, const Pair<D>& pr, const Vec& f, const Vec& split) const {
-    const int i = pr.i, j = pr.j;
-    const Vec vij = P.v[i] - P.v[j];
-    const Real w = -0.5 * vij.dot(f);
-    const Real d = -0.5 * vij.dot(split);
-    P.de_old[i] += P.m[j] * (w + d);
-    P.de_old[j] += P.m[i] * (w - d);
-    if constexpr (Xsph) {
-      const Vec x = (eps_ * pr.W / (0.5 * (P.rho[i] + P.rho[j]))) * (P.v[j] - P.v[i]);
-      P.v_xsph[i] += P.m[j] * x;
-      P.v_xsph[j] -= P.m[i] * x;
+  // By rows (parallel/pair_loop.hpp), i's sums in Acc. With f_ij the old
+  // force and d_ij = f_i - f_j the difference of its two own-stress parts,
+  // each particle's share of the work on the new velocity is
+  // -1/2 v_ij . (f_ij +- d_ij) (own stress whole, the rest halved, as
+  // momentum_pass.hpp books it); and the XSPH sum. Stored: f_ij and d_ij
+  // from the store, else recomputed by pair_force().
+  template <bool Stored>
+  struct Row {
+    ParticleView<D> P;
+    const Vec* v_av;
+    const Weight* sr2;
+    const Vec* fk;
+    const Vec* sk;
+    const unsigned char* active;
+    Real* de_old;
+    Vec* v_xsph;
+    ViscosityParams av;
+    ArtificialStressWeight<D> asw;
+    Real eta2, eps;
+
+    struct Acc {
+      Real de_old;
+      Vec v_xsph;
+    };
+    Acc begin(std::size_t i) const {
+      Acc acc;
+      acc.de_old = de_old[i];
+      if constexpr (Xsph) acc.v_xsph = v_xsph[i];
+      return acc;
     }
+    void end(std::size_t i, const Acc& acc) const {
+      de_old[i] = acc.de_old;
+      if constexpr (Xsph) v_xsph[i] = acc.v_xsph;
+    }
+    void pair(Acc& acc, std::size_t k, const Pair<D>& pr) const {
+      if constexpr (Contact) if (!active[k]) return;
+      if constexpr (Stored) {
+        book(acc, pr, fk[k], sk[k]);
+      } else {
+        const Vec g = pr.F * pr.xij;
+        const PairForce<D> pf = pair_force<D, AV, ArtStress, Switch, Volume>(P, sr2, v_av, pr, g, av, asw, eta2);
+        book(acc, pr, pf.f, pf.fi - pf.fj);
+      }
+    }
+    [[gnu::always_inline]] inline void book(Acc& acc, const Pair<D>& pr, const Vec& f, const Vec& split) const {
+      const int i = pr.i, j = pr.j;
+      const Vec vij = P.v[i] - P.v[j];
+      const Real w = -0.5 * vij.dot(f);
+      const Real d = -0.5 * vij.dot(split);
+      acc.de_old += P.m[j] * (w + d);
+      de_old[j] += P.m[i] * (w - d);
+      if constexpr (Xsph) {
+        const Vec x = (eps * pr.W / (0.5 * (P.rho[i] + P.rho[j]))) * (P.v[j] - P.v[i]);
+        acc.v_xsph += P.m[j] * x;
+        v_xsph[j] -= P.m[i] * x;
+      }
+    }
+  };
+
+  template <bool Stored>
+  Row<Stored> row(StepContext<D>& ctx) const {
+    auto& P = ctx.P;
+    const Vec* fk = nullptr;
+    const Vec* sk = nullptr;
+    if constexpr (Store) { fk = ctx.store->f.data(); sk = ctx.store->split.data(); }
+    return Row<Stored>{ParticleView<D>(P), AV ? P.v_work.data() : P.v.data(), weights(ctx), fk, sk,
+                       ctx.active.data(), P.de_old.data(), P.v_xsph.data(), av_, asw_, av_.eta * av_.eta, eps_};
+  }
+  const Weight* weights(StepContext<D>& ctx) const {
+    if constexpr (Strength) return ctx.stress_weight.data();
+    else return pw_.data();
   }
 
   // The momentum pass's forces, recomputed into the store (after a restart):
@@ -113,12 +171,13 @@ class WorkPass final : public Pass<D> {
     auto& P = ctx.P;
     const Real eta2 = av_.eta * av_.eta;
     const auto& v_av = AV ? P.v_work : P.v;
+    const Weight* sr2 = weights(ctx);
     st.f.resize(ctx.pairs.slots());
     st.split.resize(ctx.pairs.slots());
     for_each_stored_pair(ctx.pairs, st, [&](std::size_t k, const Pair<D>& pr) {
       if constexpr (Contact) if (!ctx.active[k]) return;
       const Vec g = pr.F * pr.xij;
-      const PairForce<D> pf = pair_force<D, AV, ArtStress, Switch, Volume>(P, ctx.stress_weight, v_av, pr, g, av_, asw_, eta2);
+      const PairForce<D> pf = pair_force<D, AV, ArtStress, Switch, Volume>(P, sr2, v_av, pr, g, av_, asw_, eta2);
       st.f[k] = pf.f;
       st.split[k] = pf.fi - pf.fj;
     });
@@ -128,6 +187,7 @@ class WorkPass final : public Pass<D> {
   ViscosityParams av_;
   ArtificialStressWeight<D> asw_;
   Real eps_;
+  std::vector<Real> pw_;  // hydrodynamic: the scalar stress weights (scratch)
 };
 
 }  // namespace sphlua
