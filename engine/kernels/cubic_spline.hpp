@@ -32,8 +32,10 @@ struct CubicSpline {
   // W and (dW/dr)/r together, with one division for 1/h (pair loops
   // evaluate them for every pair in every pass; W() and dWdr() take four).
   // Equal to W(r, h) and dWdr(r, h)/r to round-off.
-  static void W_F(Real r, Real h, Real& W, Real& F) {
-    const Real ih = 1.0 / h;
+  static void W_F(Real r, Real h, Real& W, Real& F) { W_F_inv(r, 1.0 / h, W, F); }
+  // The same from ih = 1/h (a pair loop whose h_i = h_j takes 1/h_i, kept
+  // per particle, and saves the division: parallel/pair_loop.hpp).
+  static void W_F_inv(Real r, Real ih, Real& W, Real& F) {
     const Real q = r * ih;
     Real ihd = ih;
     for (int k = 1; k < D; ++k) ihd *= ih;

@@ -34,8 +34,10 @@ struct WendlandC2 {
     else return norm(h) * t * t * t * t * (1.0 + 4.0 * u);
   }
   // W and (dW/dr)/r together, one division for 1/h (see cubic_spline.hpp).
-  static void W_F(Real r, Real h, Real& W, Real& F) {
-    const Real ih = 1.0 / h;
+  static void W_F(Real r, Real h, Real& W, Real& F) { W_F_inv(r, 1.0 / h, W, F); }
+  // The same from ih = 1/h (a pair loop whose h_i = h_j takes 1/h_i, kept
+  // per particle, and saves the division: parallel/pair_loop.hpp).
+  static void W_F_inv(Real r, Real ih, Real& W, Real& F) {
     const Real u = 0.5 * r * ih;
     W = 0.0;
     F = 0.0;

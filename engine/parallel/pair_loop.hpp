@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 #include "neighbors/pair_list.hpp"
 #include "neighbors/pair_store.hpp"
@@ -85,20 +86,34 @@ struct StoredGeometry {
 };
 
 // The kernel's geometry: the arithmetic of PairList::pair<K>(), so bitwise its
-// pair. x, h: the positions and smoothing lengths the list was last updated with.
+// pair. x, h: the positions and smoothing lengths the list was last updated
+// with; ih: 1/h per particle (inverse_h()). Where h_i = h_j (nearly every
+// pair of a scene of one spacing) h_ij = (h_i + h_j)/2 is h_i exactly, so
+// 1/h_ij is ih_i: one division per pair fewer, and the pair loops are
+// bound by the divider (sqrt and two divisions per kernel evaluation).
 template <int D, class K>
 struct KernelGeometry {
   const typename Dim<D>::Vec* x;
   const Real* h;
+  const Real* ih;
   Pair<D> operator()(std::size_t, int i, int j) const {
     const typename Dim<D>::Vec xij = x[i] - x[j];
     const Real r = std::sqrt(xij.squaredNorm());
-    const Real hij = 0.5 * (h[i] + h[j]);
+    const Real hi = h[i], hj = h[j];
     Real W, F;
-    K::W_F(r, hij, W, F);
+    K::W_F_inv(r, hi == hj ? ih[i] : 1.0 / (0.5 * (hi + hj)), W, F);
     return {i, j, W, F, xij};
   }
 };
+
+// 1/h of every particle, for KernelGeometry (scratch of the pass).
+inline const Real* inverse_h(const std::vector<Real>& h, std::vector<Real>& ih) {
+  ih.resize(h.size());
+  const long n = static_cast<long>(h.size());
+#pragma omp parallel for schedule(static) if (n > 1024)
+  for (long i = 0; i < n; ++i) ih[i] = 1.0 / h[i];
+  return ih.data();
+}
 
 template <int D, class G, class R>
 [[gnu::flatten]] void near_rows(const PairList<D>& pl, std::size_t i0, std::size_t i1, const G& geom0, const R& row0) {

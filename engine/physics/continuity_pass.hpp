@@ -76,7 +76,7 @@ class ContinuityPass final : public Pass<D> {
     }
     const Row row{ParticleView<D>(P), vol, P.drho.data(), P.L.data(), Wk, Fk, ctx.active.data()};
     ctx.pairs.with_kernel([&]<class K>(K) {
-      for_each_row_with(ctx.pairs, KernelGeometry<D, K>{P.x.data(), P.h.data()}, row);
+      for_each_row_with(ctx.pairs, KernelGeometry<D, K>{P.x.data(), P.h.data(), inverse_h(P.h, ih_)}, row);
     });
     if constexpr (Volume) volume_scale(ctx);
     if constexpr (Store) ctx.store->geometry = true;
@@ -206,6 +206,7 @@ class ContinuityPass final : public Pass<D> {
 
   Real hdx_;
   std::vector<Real> vol_;  // m/rho per particle (scratch)
+  std::vector<Real> ih_;   // 1/h per particle (scratch)
   std::vector<typename Dim<D>::Vec> centroid_;
   std::vector<Real> mass_;
   CutPairs own_cut_, next_cut_;

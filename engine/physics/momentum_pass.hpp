@@ -171,7 +171,7 @@ class MomentumPass final : public Pass<D> {
       st.forces = true;
     } else {
       ctx.pairs.with_kernel([&]<class K>(K) {
-        for_each_row_with(ctx.pairs, KernelGeometry<D, K>{P.x.data(), P.h.data()}, row(ctx));
+        for_each_row_with(ctx.pairs, KernelGeometry<D, K>{P.x.data(), P.h.data(), inverse_h(P.h, ih_)}, row(ctx));
       });
     }
   }
@@ -274,6 +274,7 @@ class MomentumPass final : public Pass<D> {
   ViscosityParams av_;
   ArtificialStressWeight<D> asw_;
   std::vector<Real> pw_;  // hydrodynamic: the scalar stress weights (scratch)
+  std::vector<Real> ih_;  // 1/h per particle (scratch, "recompute")
 };
 
 }  // namespace sphlua

@@ -82,7 +82,7 @@ class WorkPass final : public Pass<D> {
       for_each_row_with(ctx.pairs, StoredGeometry<D>{P.x.data(), st.W.data(), st.F.data()}, row<true>(ctx));
     } else {
       ctx.pairs.with_kernel([&]<class K>(K) {
-        for_each_row_with(ctx.pairs, KernelGeometry<D, K>{P.x.data(), P.h.data()}, row<false>(ctx));
+        for_each_row_with(ctx.pairs, KernelGeometry<D, K>{P.x.data(), P.h.data(), inverse_h(P.h, ih_)}, row<false>(ctx));
       });
     }
   }
@@ -188,6 +188,7 @@ class WorkPass final : public Pass<D> {
   ArtificialStressWeight<D> asw_;
   Real eps_;
   std::vector<Real> pw_;  // hydrodynamic: the scalar stress weights (scratch)
+  std::vector<Real> ih_;  // 1/h per particle (scratch, "recompute")
 };
 
 }  // namespace sphlua

@@ -1,7 +1,8 @@
 // The row loops of the hot passes (parallel/pair_loop.hpp: i's sums held
 // along its row, the geometry from raw pointers) against the per-pair loop
 // they replace: the same pairs, each once, and bitwise the same sums, on
-// points with far pairs (two bodies, ghosts) and on 1 and 2 threads.
+// points with far pairs (two bodies, ghosts), pairs of equal and of
+// different h, on 1 and 2 threads.
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -35,7 +36,8 @@ Cloud cloud() {
   for (int a = 0; a < nx; ++a)
     for (int b = 0; b < ny; ++b) {
       c.x.push_back(Vec(a + jit(rng), b + jit(rng)));
-      c.h.push_back(uh(rng));
+      const double hr = uh(rng);
+      c.h.push_back(a < nx / 2 ? 1.3 : hr);  // one h on body 0 (KernelGeometry's 1/h_i), varying on body 1
       c.body.push_back(a < nx / 2 ? 0 : 1);
     }
   c.owned = c.x.size() - ny;
@@ -95,7 +97,8 @@ void check_rows(int threads) {
   // the kernel's geometry
   Sums got{std::vector<double>(n, 0.0), std::vector<Vec>(n, Vec::Zero())};
   std::vector<long> visits(pl.slots(), 0);
-  for_each_row_with(pl, KernelGeometry<2, K>{c.x.data(), c.h.data()}, Row{&c.h, got.s.data(), got.v.data(), visits.data()});
+  std::vector<double> ih;
+  for_each_row_with(pl, KernelGeometry<2, K>{c.x.data(), c.h.data(), inverse_h(c.h, ih)}, Row{&c.h, got.s.data(), got.v.data(), visits.data()});
   CHECK(got.s == ref.s);
   CHECK(got.v == ref.v);
   // the stored geometry
