@@ -572,25 +572,23 @@ template <int D>
 void Engine<D>::write_snapshot() {
   if (!writer_) return;
   const auto t0 = Clock::now();
-  // One field at a time (SnapshotWriter's fill): each is copied out of the
-  // particle arrays only while it is written.
+  // The writer asks for blocks of rows of each field (from several threads):
+  // nothing is copied out of the particle arrays beyond one block.
+  using Fill = std::function<void(std::size_t first, std::size_t count, double* out)>;
   std::vector<SnapshotWriter::FieldSpec> specs;
-  std::vector<std::function<void(std::vector<double>&)>> fills;
+  std::vector<Fill> fills;
   auto vec = [&](const std::string& name, const std::vector<Vec>& v) {
     specs.push_back({name, D});
-    fills.push_back([&v, this](std::vector<double>& out) {
-      out.clear();
-      out.reserve(P_.owned * D);
-      for (std::size_t i = 0; i < P_.owned; ++i) for (int d = 0; d < D; ++d) out.push_back(v[i][d]);
+    fills.push_back([&v](std::size_t first, std::size_t count, double* out) {
+      for (std::size_t i = first; i < first + count; ++i)
+        for (int d = 0; d < D; ++d) *out++ = v[i][d];
     });
   };
   auto scal = [&](const std::string& name) {
     specs.push_back({name, 1});
     const ScalarGetter* g = &getter(name);
-    fills.push_back([g, this](std::vector<double>& out) {
-      out.clear();
-      out.reserve(P_.owned);
-      for (std::size_t i = 0; i < P_.owned; ++i) out.push_back((*g)(i));
+    fills.push_back([g](std::size_t first, std::size_t count, double* out) {
+      for (std::size_t i = first; i < first + count; ++i) *out++ = (*g)(i);
     });
   };
   std::vector<std::string> want = scene_.output.fields;
@@ -607,19 +605,16 @@ void Engine<D>::write_snapshot() {
     else if (w == "a_av" && P_.fields.viscosity) vec("a_av", P_.a_av);
     else if (w == "S" && P_.fields.strength) {
       specs.push_back({"S", 9});
-      fills.push_back([this](std::vector<double>& out) {
-        out.clear();
-        out.reserve(P_.owned * 9);
-        for (std::size_t i = 0; i < P_.owned; ++i)
-          for (int a = 0; a < 3; ++a) for (int b = 0; b < 3; ++b) out.push_back(P_.S[i](a, b));
+      fills.push_back([this](std::size_t first, std::size_t count, double* out) {
+        for (std::size_t i = first; i < first + count; ++i)
+          for (int a = 0; a < 3; ++a) for (int b = 0; b < 3; ++b) *out++ = P_.S[i](a, b);
       });
     } else if (getters_.count(w)) scal(w);
   }
   try {
-    writer_->write(step_, t_, static_cast<long>(P_.owned), specs, [&](std::size_t k, std::vector<double>& scratch) {
-      fills[k](scratch);
-      return static_cast<const double*>(scratch.data());
-    }, &series_);
+    writer_->write(step_, t_, static_cast<long>(P_.owned), specs,
+                   [&](std::size_t k, std::size_t first, std::size_t count, double* out) { fills[k](first, count, out); },
+                   &series_);
   } catch (const std::runtime_error& e) {
     throw OutputError(e.what());
   }

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +21,8 @@
 
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
+#include "io/temp_file.hpp"
+#include "parallel/threads.hpp"
 
 #ifndef SPHLUA_VERSION
 #define SPHLUA_VERSION "unknown"
@@ -43,6 +46,11 @@ class H5Handle {
   H5Handle(const H5Handle&) = delete;
   H5Handle& operator=(const H5Handle&) = delete;
   hid_t get() const { return id_; }
+  hid_t release() {
+    const hid_t id = id_;
+    id_ = -1;
+    return id;
+  }
 
  private:
   hid_t id_;
@@ -105,6 +113,38 @@ class H5Ops {
       check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "cannot write dataset " + where);
   }
 
+  // float64 dataset of shape [rows] or [rows, cols] with the snapshot
+  // layout: contiguous, its space allocated at creation, never filled by
+  // HDF5 (every byte is written by the caller), no time stamps (the same
+  // content gives the same bytes).
+  H5Handle snapshot_dataset(hid_t parent, const std::string& name, hsize_t rows, hsize_t cols,
+                            const std::string& where) const {
+    H5Handle dcpl(check_id(H5Pcreate(H5P_DATASET_CREATE), "cannot create dataset properties"), H5Pclose);
+    check(H5Pset_layout(dcpl.get(), H5D_CONTIGUOUS), "cannot set the contiguous layout");
+    check(H5Pset_alloc_time(dcpl.get(), H5D_ALLOC_TIME_EARLY), "cannot set the allocation time");
+    check(H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER), "cannot set the fill time");
+    check(H5Pset_obj_track_times(dcpl.get(), 0), "cannot switch time stamps off");
+    const hsize_t dims[2] = {rows, cols};
+    H5Handle space(check_id(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), "cannot create dataspace for " + where),
+                   H5Sclose);
+    return {check_id(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                     "cannot create dataset " + where),
+            H5Dclose};
+  }
+
+  // Rows [first, first + count) of a dataset of `cols` columns.
+  void write_rows(hid_t ds, const double* data, hsize_t first, hsize_t count, hsize_t cols,
+                  const std::string& where) const {
+    const int rank = cols == 1 ? 1 : 2;
+    const hsize_t start[2] = {first, 0}, size[2] = {count, cols};
+    H5Handle file_space(check_id(H5Dget_space(ds), "cannot get the dataspace of " + where), H5Sclose);
+    check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, size, nullptr),
+          "cannot select rows of " + where);
+    H5Handle mem_space(check_id(H5Screate_simple(rank, size, nullptr), "cannot create dataspace for " + where), H5Sclose);
+    check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, data),
+          "cannot write dataset " + where);
+  }
+
  private:
   std::string path_;
 };
@@ -113,11 +153,16 @@ bool valid_link_name(const std::string& s) { return !s.empty() && s != "." && s.
 
 
 // The core driver's own buffer, tracked through the file-image callbacks so
-// that the finished file is written straight from it: no copy of the image
-// (H5Fget_file_image's copy was a whole file's worth of peak memory).
+// that the finished file is written straight from it (no copy of the image).
+// At the file's close the driver hands it back for freeing; it is kept
+// instead, for the caller to write, and freed with this struct.
 struct CoreBuffer {
   void* mem = nullptr;
   std::size_t size = 0;
+  CoreBuffer() = default;
+  CoreBuffer(const CoreBuffer&) = delete;
+  CoreBuffer& operator=(const CoreBuffer&) = delete;
+  ~CoreBuffer() { std::free(mem); }
 };
 
 void* core_malloc(std::size_t size, H5FD_file_image_op_t, void* udata) {
@@ -135,9 +180,13 @@ void* core_realloc(void* ptr, std::size_t size, H5FD_file_image_op_t, void* udat
   if (x) { b->mem = x; b->size = size; }
   return x;
 }
-herr_t core_free(void* ptr, H5FD_file_image_op_t, void* udata) {
+herr_t core_free(void* ptr, H5FD_file_image_op_t op, void* udata) {
   auto* b = static_cast<CoreBuffer*>(udata);
-  if (ptr == b->mem) { b->mem = nullptr; b->size = 0; }
+  if (ptr == b->mem) {
+    if (op == H5FD_FILE_IMAGE_OP_FILE_CLOSE) return 0;  // kept for the caller
+    b->mem = nullptr;
+    b->size = 0;
+  }
   std::free(ptr);
   return 0;
 }
@@ -145,46 +194,80 @@ herr_t core_free(void* ptr, H5FD_file_image_op_t, void* udata) {
 void* core_udata_copy(void* udata) { return udata; }
 herr_t core_udata_free(void*) { return 0; }
 
-// An open file's superblock says "open for writing"; H5Fget_file_image
-// clears that in its copy, and so do we in the bytes we write, so that the
-// file is byte for byte what it was with the copy (measured: the one
-// difference without this was that flag). HDF5 rewrites the superblock at
-// close, so editing the driver's buffer here is harmless.
-void clear_status_flags(unsigned char* image, std::size_t size) {
-  static const unsigned char signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
-  if (size < 24 || std::memcmp(image, signature, 8) != 0) return;  // no superblock at 0: a user block, not ours
-  const unsigned version = image[8];
-  if (version <= 1) std::memset(image + 20, 0, 4);  // versions 0 and 1: 4 bytes of flags at 20
-  else image[11] = 0;                                // versions 2 and 3: 1 byte at 11
+std::uint64_t le64(const unsigned char* p) {
+  std::uint64_t v = 0;
+  for (int k = 7; k >= 0; --k) v = (v << 8) | p[k];
+  return v;
 }
 
-// Builds an HDF5 file in memory (the core driver, no backing store) and
-// writes its bytes with write_file_durable: under a temporary name, renamed
-// over `path`. A reader, a kill or a full disk sees the old file or the new
-// one, never a torn one, and HDF5 itself never meets an I/O error (HDF5 1.10
-// crashes at exit on a file whose close failed on a full disk). The bytes
-// written are the first EOA bytes of the driver's buffer after a flush:
-// exactly what H5Fget_file_image would copy out (it reads them from the
-// driver), without the copy. `fill(file, h5)` writes the content.
+// The end of the file (base address + end-of-file address) that the
+// superblock at the start of `image` records, or 0 if it cannot be read.
+// Written at the file's close, so it is the closed file's size.
+std::uint64_t superblock_eoa(const unsigned char* image, std::size_t size) {
+  static const unsigned char signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+  if (size < 48 || std::memcmp(image, signature, 8) != 0) return 0;
+  const unsigned version = image[8];
+  // byte offsets of (size of offsets, base address, end-of-file address) per version
+  std::size_t width, base, eof;
+  if (version == 0) { width = 13; base = 24; eof = 40; }
+  else if (version == 1) { width = 13; base = 28; eof = 44; }
+  else if (version == 2 || version == 3) { width = 9; base = 12; eof = 28; }
+  else return 0;
+  if (image[width] != 8) return 0;
+  return le64(image + base) + le64(image + eof);
+}
+
+constexpr std::size_t kCoreIncrement = 4096;      // the driver's buffer grows by this: it holds metadata only
+// All metadata of a snapshot in one block at the start, before the datasets.
+// Measured: 6.5 kB for 17 datasets (380 B each); the unused rest of the
+// block is a hole in the file. 2 kB (HDF5's default) for the index.
+hsize_t meta_block_size(std::size_t datasets) { return 4096 + 1024 * static_cast<hsize_t>(datasets); }
+constexpr std::size_t kBlockRows = 8192;          // rows per block of the direct writes
+
+// Builds an HDF5 file in memory (the core driver, no backing store):
+// `fill(file, h5)` writes the content, then the file is closed. On return
+// `buf` holds the driver's buffer: every byte HDF5 wrote lies in its first
+// buf.size bytes, and bytes HDF5 did not write read as zeros. Returns the
+// closed file's size, which may exceed buf.size (space HDF5 allocated but
+// did not write). HDF5 never meets an I/O error this way (HDF5 1.10 crashes
+// at exit on a file whose close failed on a full disk).
 template <class Fill>
-void write_h5_atomic(const std::string& path, Fill fill) {
+std::uint64_t build_in_memory(const std::string& path, CoreBuffer& buf, hsize_t meta_block, Fill fill) {
   const H5Ops h5(path);
-  CoreBuffer buf;
   H5Handle fapl(h5.check_id(H5Pcreate(H5P_FILE_ACCESS), "cannot create file access properties"), H5Pclose);
-  h5.check(H5Pset_fapl_core(fapl.get(), 1 << 20, 0), "cannot select the in-memory driver");
+  h5.check(H5Pset_fapl_core(fapl.get(), kCoreIncrement, 0), "cannot select the in-memory driver");
+  h5.check(H5Pset_meta_block_size(fapl.get(), meta_block), "cannot set the metadata block size");
   H5FD_file_image_callbacks_t cb{core_malloc, core_memcpy, core_realloc, core_free,
                                  core_udata_copy, core_udata_free, &buf};
   h5.check(H5Pset_file_image_callbacks(fapl.get(), &cb), "cannot set the in-memory driver's callbacks");
-  H5Handle f(h5.check_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), "cannot create the file in memory"),
+  H5Handle fcpl(h5.check_id(H5Pcreate(H5P_FILE_CREATE), "cannot create file creation properties"), H5Pclose);
+  h5.check(H5Pset_obj_track_times(fcpl.get(), 0), "cannot switch time stamps off");
+  H5Handle f(h5.check_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), "cannot create the file in memory"),
              H5Fclose);
   fill(f.get(), h5);
-  h5.check(H5Fflush(f.get(), H5F_SCOPE_GLOBAL), "cannot flush the file in memory");
-  const ssize_t size = H5Fget_file_image(f.get(), nullptr, 0);  // the size only: no copy
-  if (size <= 0 || !buf.mem || static_cast<std::size_t>(size) > buf.size) h5.fail("cannot take the file image");
-  clear_status_flags(static_cast<unsigned char*>(buf.mem), static_cast<std::size_t>(size));
-  // Not fsync'ed: a kill cannot tear a renamed file, and a sync per snapshot
-  // would cost more than the snapshot (checkpoints are synced).
-  write_file_durable(path, std::string_view(static_cast<const char*>(buf.mem), static_cast<std::size_t>(size)), false);
+  h5.check(H5Fclose(f.release()), "cannot close the file in memory");
+  const std::uint64_t size = buf.mem ? superblock_eoa(static_cast<const unsigned char*>(buf.mem), buf.size) : 0;
+  if (size == 0) h5.fail("cannot read the size of the file in memory");
+  return size;
+}
+
+// Writes the file built in memory: the buffer's bytes, the rest zeros, under
+// a temporary name renamed over `path` (not fsync'ed: a kill cannot tear a
+// renamed file, and a sync per snapshot would cost more than the snapshot;
+// checkpoints are synced).
+void write_image(const std::string& path, const CoreBuffer& buf, std::uint64_t size) {
+  TempFile tmp(path);
+  const std::size_t head = static_cast<std::size_t>(std::min<std::uint64_t>(size, buf.size));
+  if (const int err = tmp.write_at(buf.mem, head, 0)) tmp.fail("writing", err);
+  if (head < size) tmp.resize(size);
+  tmp.commit();
+}
+
+template <class Fill>
+void write_h5_atomic(const std::string& path, Fill fill) {
+  CoreBuffer buf;
+  const std::uint64_t size = build_in_memory(path, buf, 2048, fill);
+  write_image(path, buf, size);
 }
 
 bool snapshot_file_name(const std::string& name, long& seq) {
@@ -260,7 +343,12 @@ void SnapshotWriter::write(long step, double time, const std::vector<FieldData>&
     n = rows;
     specs.push_back({f.name, f.components});
   }
-  write(step, time, n, specs, [&](std::size_t k, std::vector<double>&) { return fields[k].data.data(); }, series);
+  write(step, time, n, specs,
+        [&](std::size_t k, std::size_t first, std::size_t count, double* out) {
+          const std::size_t c = static_cast<std::size_t>(fields[k].components);
+          std::memcpy(out, fields[k].data.data() + first * c, count * c * sizeof(double));
+        },
+        series);
 }
 
 void SnapshotWriter::write(long step, double time, long n, const std::vector<FieldSpec>& fields, const FieldFill& fill,
@@ -286,26 +374,101 @@ void SnapshotWriter::write(long step, double time, long n, const std::vector<Fie
   // collide with a half-written file.
   const std::string seq = fmt::format("{:06d}", next_seq_++);
   const std::string path = (std::filesystem::path(dir_) / snap_dir_ / (seq + ".h5")).string();
-  write_h5_atomic(path, [&](hid_t file, const H5Ops& h5) {
-    const long long step_ll = step, n_ll = n;
-    h5.attribute(file, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, time, "/");
-    h5.attribute(file, "step", H5T_STD_I64LE, H5T_NATIVE_LLONG, step_ll, "/");
-    h5.attribute(file, "particles", H5T_STD_I64LE, H5T_NATIVE_LLONG, n_ll, "/");
-    h5.attribute(file, "dim", H5T_STD_I32LE, H5T_NATIVE_INT, dim_, "/");
-    std::vector<double> scratch, pos3;
-    for (std::size_t k = 0; k < fields.size(); ++k) {
-      const auto& f = fields[k];
-      const double* data = fill(k, scratch);
-      h5.dataset(file, f.name, data, static_cast<hsize_t>(n), static_cast<hsize_t>(f.components), "/" + f.name);
-      if (f.name == "x") {
-        pos3.assign(static_cast<size_t>(n) * 3, 0.0);
-        for (long i = 0; i < n; ++i)
-          for (int c = 0; c < dim_; ++c) pos3[static_cast<size_t>(i * 3 + c)] = data[static_cast<size_t>(i * dim_ + c)];
+  const std::size_t rows = static_cast<std::size_t>(n);
+  // Dataset k < fields.size() is field k; the last one is position3 (x padded).
+  const std::size_t nsets = fields.size() + 1;
+  std::size_t xk = 0;
+  int widest = 3;
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    if (fields[k].name == "x") xk = k;
+    widest = std::max(widest, fields[k].components);
+  }
+  auto cols = [&](std::size_t k) { return static_cast<std::size_t>(k < fields.size() ? fields[k].components : 3); };
+  // Rows [first, first + count) of dataset k, in `block` (room for
+  // kBlockRows x (widest + dim) values).
+  auto produce = [&](std::size_t k, std::size_t first, std::size_t count, double* block) -> const double* {
+    if (k < fields.size()) {
+      fill(k, first, count, block);
+      return block;
+    }
+    if (dim_ == 3) {
+      fill(xk, first, count, block);
+      return block;
+    }
+    double* x = block + count * 3;
+    fill(xk, first, count, x);
+    for (std::size_t i = 0; i < count; ++i)
+      for (int c = 0; c < 3; ++c) block[i * 3 + c] = c < dim_ ? x[i * dim_ + c] : 0.0;
+    return block;
+  };
+  const std::size_t block_values = kBlockRows * static_cast<std::size_t>(widest + dim_);
+  blocks_.resize(static_cast<std::size_t>(std::max(1, threads())));
+  for (auto& b : blocks_)
+    if (b.size() < block_values) b.assign(block_values, 0.0);
+
+  // The metadata, and the datasets' places in the file. `direct`: HDF5
+  // allocates the datasets but does not write them; else it writes them too.
+  std::vector<std::uint64_t> offset(nsets, 0);
+  auto content = [&](bool direct) {
+    return [&, direct](hid_t file, const H5Ops& h5) {
+      const long long step_ll = step, n_ll = n;
+      h5.attribute(file, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, time, "/");
+      h5.attribute(file, "step", H5T_STD_I64LE, H5T_NATIVE_LLONG, step_ll, "/");
+      h5.attribute(file, "particles", H5T_STD_I64LE, H5T_NATIVE_LLONG, n_ll, "/");
+      h5.attribute(file, "dim", H5T_STD_I32LE, H5T_NATIVE_INT, dim_, "/");
+      for (std::size_t k = 0; k < nsets; ++k) {
+        const std::string name = k < fields.size() ? fields[k].name : "position3";
+        H5Handle ds = h5.snapshot_dataset(file, name, rows, cols(k), "/" + name);
+        offset[k] = rows > 0 ? static_cast<std::uint64_t>(H5Dget_offset(ds.get())) : 0;
+        if (rows > 0 && offset[k] == static_cast<std::uint64_t>(HADDR_UNDEF)) h5.fail("no space allocated for /" + name);
+        if (!direct)
+          for (std::size_t first = 0; first < rows; first += kBlockRows) {
+            const std::size_t count = std::min(kBlockRows, rows - first);
+            h5.write_rows(ds.get(), produce(k, first, count, blocks_[0].data()), first, count, cols(k), "/" + name);
+          }
+      }
+    };
+  };
+  CoreBuffer buf;
+  std::uint64_t size = build_in_memory(path, buf, meta_block_size(nsets), content(direct_));
+  // The direct writes are valid if HDF5 wrote nothing where the datasets
+  // lie: all of its writes (the buffer) end before the first of them.
+  bool direct = direct_;
+  for (std::size_t k = 0; direct && rows > 0 && k < nsets; ++k)
+    direct = offset[k] >= buf.size && offset[k] + rows * cols(k) * sizeof(double) <= size;
+  if (direct_ && !direct) {  // not seen with HDF5 1.10: metadata placed after a dataset
+    CoreBuffer again;
+    size = build_in_memory(path, again, meta_block_size(nsets), content(false));
+    write_image(path, again, size);
+  } else if (!direct) {
+    write_image(path, buf, size);
+  } else {
+    // The datasets in blocks, on the engine's threads: each thread fills
+    // a block and writes it at its place (pwrite), never the whole field.
+    TempFile tmp(path);
+    if (const int err = tmp.write_at(buf.mem, buf.size, 0)) tmp.fail("writing", err);
+    std::vector<std::pair<std::size_t, std::size_t>> tasks;  // (dataset, first row)
+    for (std::size_t k = 0; k < nsets; ++k)
+      for (std::size_t first = 0; first < rows; first += kBlockRows) tasks.emplace_back(k, first);
+    std::atomic<int> failed{0};
+    const long ntasks = static_cast<long>(tasks.size());
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long t = 0; t < ntasks; ++t) {
+      if (failed.load(std::memory_order_relaxed)) continue;
+      const auto [k, first] = tasks[static_cast<std::size_t>(t)];
+      const std::size_t count = std::min(kBlockRows, rows - first);
+      const double* data = produce(k, first, count, blocks_[static_cast<std::size_t>(thread_index())].data());
+      const std::size_t c = cols(k);
+      if (const int err = tmp.write_at(data, count * c * sizeof(double), offset[k] + first * c * sizeof(double))) {
+        int none = 0;
+        failed.compare_exchange_strong(none, err);
       }
     }
-    scratch = {};
-    h5.dataset(file, "position3", pos3.data(), static_cast<hsize_t>(n), 3, "/position3");
-  });
+    if (const int err = failed.load()) tmp.fail("writing", err);
+    tmp.resize(size);
+    tmp.commit();
+    ++direct_writes_;
+  }
 
   XdmfSnapshot entry{seq, time, n, {}};
   for (const auto& f : fields) entry.fields.push_back({f.name, f.components});

@@ -67,15 +67,19 @@ class SnapshotWriter {
   // `series`, if given, replaces the series the index holds.
   void write(long step, double time, const std::vector<FieldData>& fields,
              const std::map<std::string, Series>* series = nullptr);
-  // The same, one field at a time: fill(k, scratch) returns the n x
-  // components values of field k (in scratch, or its own storage), which
-  // need to live only until the next call. A run's writer holds one field's
-  // copy instead of all of them (0.2 kB per particle on the 3-D bar).
+  // The same, the values produced on demand: fill(k, first, count, out)
+  // writes rows [first, first + count) of field k (count x components
+  // values, row-major) to out. It is called for blocks of a few thousand
+  // rows, from several threads at once (the engine's OpenMP threads), and
+  // must be safe for that: reads only. The rows go from the block to the
+  // file without a copy of the field or of the file in memory (a snapshot
+  // of the 3-D bar took 0.38 kB per particle that way before, and touching
+  // that much fresh memory per snapshot was most of its time).
   struct FieldSpec {
     std::string name;
     int components = 1;
   };
-  using FieldFill = std::function<const double*(std::size_t k, std::vector<double>& scratch)>;
+  using FieldFill = std::function<void(std::size_t k, std::size_t first, std::size_t count, double* out)>;
   void write(long step, double time, long n, const std::vector<FieldSpec>& fields, const FieldFill& fill,
              const std::map<std::string, Series>* series = nullptr);
   // Replaces the series under /series with `series`.
@@ -87,6 +91,12 @@ class SnapshotWriter {
   const std::string& h5_path() const { return h5_path_; }
   const std::string& xdmf_path() const { return xdmf_path_; }
   long snapshots_written() const { return static_cast<long>(index_.size()); }
+  // Snapshot files whose datasets were written straight to the file, not
+  // through HDF5 (see snapshot_writer.cpp); the rest went through HDF5.
+  long direct_writes() const { return direct_writes_; }
+  // Tests: false makes every snapshot go through HDF5's own writes, the
+  // reference the direct writes must reproduce byte for byte.
+  void set_direct_writes(bool on) { direct_ = on; }
 
  private:
   void check_open() const;
@@ -102,6 +112,9 @@ class SnapshotWriter {
   long next_seq_ = 0;
   std::vector<XdmfSnapshot> index_;
   std::map<std::string, Series> series_;
+  bool direct_ = true;
+  long direct_writes_ = 0;
+  std::vector<std::vector<double>> blocks_;  // per thread, kept: fresh pages per snapshot cost more than the writes
 };
 
 }  // namespace sphlua

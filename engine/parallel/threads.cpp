@@ -22,6 +22,14 @@ int threads() {
 #endif
 }
 
+int thread_index() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
 bool threads_available() {
 #ifdef _OPENMP
   return true;

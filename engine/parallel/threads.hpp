@@ -10,6 +10,8 @@ namespace sphlua {
 void set_threads(int n);
 // The current thread count: set_threads(), else OMP_NUM_THREADS, else all cores.
 int threads();
+// The calling thread's number in its parallel region (0 outside one).
+int thread_index();
 // Whether the engine was built with OpenMP.
 bool threads_available();
 

@@ -24,6 +24,7 @@
 #include "io/snapshot_writer.hpp"
 #include "io/summary_json.hpp"
 #include "io/xdmf.hpp"
+#include "parallel/threads.hpp"
 #include "test_support.hpp"
 
 using namespace sphlua;
@@ -152,6 +153,55 @@ TEST_CASE("snapshots round-trip through HDF5 exactly", "[io]") {
       CHECK(p3[i * 3 + 2] == 0.0);
     }
   }
+}
+
+// The writer puts the datasets' bytes into the file itself, in blocks from
+// two threads, where HDF5 allocated them (io/snapshot_writer.cpp). The
+// reference is HDF5 writing them: the files must be the same bytes, over
+// several blocks of rows and a partial last one, in 2-D (position3 padded)
+// and 3-D.
+TEST_CASE("snapshots written straight to the file are byte for byte HDF5's own", "[io]") {
+  TempDir tmp;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const std::size_t n = 20001;
+  set_threads(2);
+  for (int dim : {2, 3}) {
+    std::vector<std::vector<FieldData>> snaps(2);
+    for (auto& f : snaps)
+      for (const auto& [name, c] : std::vector<std::pair<std::string, int>>{{"v", dim}, {"x", dim}, {"S", 9}, {"rho", 1}}) {
+        FieldData d{name, c, std::vector<double>(n * static_cast<std::size_t>(c))};
+        for (double& x : d.data) x = u(rng);
+        f.push_back(std::move(d));
+      }
+    const fs::path a = tmp.path / ("direct" + std::to_string(dim)), b = tmp.path / ("hdf5" + std::to_string(dim));
+    {
+      SnapshotWriter direct(a.string(), "run", dim), hdf5(b.string(), "run", dim);
+      hdf5.set_direct_writes(false);
+      for (int k = 0; k < 2; ++k) {
+        direct.write(k, 0.5 * k, snaps[k]);
+        hdf5.write(k, 0.5 * k, snaps[k]);
+      }
+      CHECK(direct.direct_writes() == 2);
+      CHECK(hdf5.direct_writes() == 0);
+    }
+    for (int k = 0; k < 2; ++k) {
+      const std::string name = "run_snapshots/00000" + std::to_string(k) + ".h5";
+      const std::string bytes = slurp(a / name);
+      CHECK(bytes.size() > n * (2 * dim + 13) * sizeof(double));
+      CHECK(bytes == slurp(b / name));
+      File f(a / name);
+      std::vector<hsize_t> dims;
+      for (const auto& e : snaps[k]) CHECK(f.dataset("/" + e.name, dims) == e.data);
+      const auto p3 = f.dataset("/position3", dims);
+      REQUIRE(p3.size() == 3 * n);
+      bool same = true;
+      for (std::size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) same = same && p3[i * 3 + c] == (c < dim ? snaps[k][1].data[i * dim + c] : 0.0);
+      CHECK(same);
+    }
+  }
+  set_threads(1);
 }
 
 TEST_CASE("XDMF index references every snapshot and dataset", "[io]") {
