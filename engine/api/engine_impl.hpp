@@ -146,6 +146,12 @@ void Engine<D>::build_particles() {
     }
     body_begin_.push_back(k);
   }
+  // The particle arrays hold them now; the scene's copy (48 B per particle
+  // in 3-D) would stay for the whole run. Per-body counts come from body_begin_.
+  for (auto& body : scene_.bodies) {
+    std::vector<Vec3>().swap(body.x);
+    std::vector<Vec3>().swap(body.v);
+  }
 }
 
 template <int D>
@@ -312,7 +318,7 @@ std::string Engine<D>::describe() const {
   o << "bodies:\n";
   for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
     const auto& body = scene_.bodies[b];
-    o << "  " << body.name << ": " << body.x.size() << " particles, material "
+    o << "  " << body.name << ": " << (body_begin_[b + 1] - body_begin_[b]) << " particles, material "
       << scene_.materials[body.material].name << ", dx " << body.dx << (body.fixed ? ", fixed" : "") << "\n";
   }
   o << "materials:\n";
