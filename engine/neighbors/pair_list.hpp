@@ -18,8 +18,8 @@
 // Threads: the owned particles are cut into index blocks of B particles.
 // The "near" pairs of block b have i in b and j in b or b + 1 (same body,
 // j owned), so the blocks of one parity touch disjoint particles and run in
-// parallel, scattering to i and j without locks: first all even blocks,
-// then all odd ones. The remaining "far" pairs (j beyond block b + 1,
+// parallel, scattering to i and j without locks: every even block before
+// its odd neighbours (parallel/pair_loop.hpp). The remaining "far" pairs (j beyond block b + 1,
 // between two bodies, with ghosts) run serially after them. The lattice
 // fill numbers neighbours close together, so B, chosen as the 99th
 // percentile of the index reach of a particle's candidates, leaves about 1 %
@@ -37,7 +37,9 @@
 // drift).
 #pragma once
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
@@ -81,6 +83,11 @@ class PairList {
   std::size_t candidates() const { return slots_; }
   std::size_t far_pairs() const { return far_; }
   bool wendland() const { return wendland_; }
+  // One mark per block for the pair loops (parallel/pair_loop.hpp): a loop
+  // takes a fresh value with next_mark() and stores it in a block's mark
+  // when it has finished that block.
+  std::atomic<long>* block_marks() const { return marks_.get(); }
+  long next_mark() const { return ++mark_; }
 
   // The pair (i, j) of slot k, its geometry from the positions of the last update.
   template <class Kernel>
@@ -269,6 +276,7 @@ class PairList {
     bs = std::max<std::size_t>(bs, static_cast<std::size_t>(reach[q]) + 1);
     block_size_ = bs;
     nblocks_ = std::max<std::size_t>(1, (owned + bs - 1) / bs);
+    marks_ = std::make_unique<std::atomic<long>[]>(nblocks_);
   }
 
   template <class Kernel>
@@ -320,6 +328,8 @@ class PairList {
   Real hmin_ = 0, support_ = 2;
   bool wendland_ = false;
   long rebuilds_ = 0;
+  std::unique_ptr<std::atomic<long>[]> marks_;
+  mutable long mark_ = 0;
 };
 
 }  // namespace sphlua
