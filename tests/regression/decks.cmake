@@ -79,6 +79,28 @@ sphlua_deck_check("deck: plate period within 3 % at dx 2 mm" "plate_gcf"
   G=${ROUT}/plate_gcf/summary.json
     "G.periods_measured >= 1" "abs(G.period_err) < 0.03" "abs(G.amplitude_first_m / 0.1154 - 1) < 0.1")
 
+# P2's amplitude criterion (closer to 1 with the correction than with AV
+# alone), at dx = 4 mm with the gradient correction, 2.5 periods: AV alone
+# keeps 0.980 of the first swing, AV + the conservative correction 0.985 (a
+# quarter less loss); the paper's form keeps 0.954 (its energy error, as on
+# the rings below), so the bound tells the forms apart. Without the gradient
+# correction the plate is too soft and no form helps (0.853 AV alone, 0.849
+# conservative, 0.751 paper: README).
+foreach(c off conservative)
+  if(c STREQUAL "off")
+    set(corr correction=off)
+  else()
+    set(corr correction=shaw-reid form=conservative)
+  endif()
+  sphlua_deck_run("deck: plate (coarse, gradient correction), correction ${c}" plate_amp_${c}
+    ${PLATE} dx=0.004 snapshots=1 gradient_correction=true ${corr})
+endforeach()
+sphlua_deck_check("deck: plate keeps more amplitude with the conservative correction than with AV alone"
+  "plate_amp_off;plate_amp_conservative"
+  A=${ROUT}/plate_amp_off/summary.json C=${ROUT}/plate_amp_conservative/summary.json
+    "A.amplitude_decay_periods >= 2.5" "C.amplitude_decay_periods >= 2.5"
+    "1 - C.amplitude_decay < 0.85 * (1 - A.amplitude_decay)" "abs(C.period_err) < 0.05")
+
 # P3, coarse (dx = 1 mm), the benchmark's artificial stress eps = 0.3, to
 # 4e-4 s: the rings bounce, separate (measured at 300 us; PySPH 301 us) and
 # stay whole (no particle more than 2 dx from its ring, and no crack through
