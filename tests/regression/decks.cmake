@@ -79,6 +79,14 @@ sphlua_deck_check("deck: plate period within 3 % at dx 2 mm" "plate_gcf"
   G=${ROUT}/plate_gcf/summary.json
     "G.periods_measured >= 1" "abs(G.period_err) < 0.03" "abs(G.amplitude_first_m / 0.1154 - 1) < 0.1")
 
+# P2 at dx = 2 mm on PySPH's input (its free root, no gradient correction):
+# closer to the thin-plate period than PySPH on the same input (+14 %,
+# tools/pysph; measured +8.7 % here).
+sphlua_deck_run("deck: plate at dx 2 mm, PySPH's input" plate_2mm ${PLATE} dx=0.002 periods=1.2 snapshots=1)
+sphlua_deck_check("deck: plate at dx 2 mm closer to the period than PySPH (+14 %)" "plate_2mm"
+  P=${ROUT}/plate_2mm/summary.json
+    "P.periods_measured >= 1" "abs(P.period_err) < 0.14" "abs(P.amplitude_first_m / 0.1154 - 1) < 0.05")
+
 # P2's amplitude criterion (closer to 1 with the correction than with AV
 # alone), at dx = 4 mm with the gradient correction, 2.5 periods: AV alone
 # keeps 0.980 of the first swing, AV + the conservative correction 0.985 (a
