@@ -79,7 +79,8 @@ class StrengthPass final : public Pass<D> {
     for_each_particle(idx_.size(), [&](std::size_t q) {
       const int i = idx_[q];
       const Mat3 L3 = embed<D>(P.L[i]);
-      Mat3 S1 = jaumann_update(ctx.S_base ? (*ctx.S_base)[i] : P.S[i], L3, mu_, dt);
+      const Mat3& S0 = ctx.S_base ? (*ctx.S_base)[i] : P.S[i];
+      Mat3 S1 = D < 3 ? jaumann_update_planar(S0, L3, mu_, dt) : jaumann_update(S0, L3, mu_, dt);
       if constexpr (plastic) {
         if (ctx.eps_p_base) P.eps_p[i] = (*ctx.eps_p_base)[i];
         // equivalent strain rate sqrt(2/3 D':D') for rate-dependent models

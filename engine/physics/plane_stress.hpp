@@ -78,7 +78,7 @@ class PlaneStressPass final : public Pass<2> {
       Real deps = 0;
       auto residual = [&](Real dzz) {
         L3(2, 2) = dzz;
-        S1 = jaumann_update(S0, L3, mu_, dt);
+        S1 = jaumann_update_planar(S0, L3, mu_, dt);
         deps = 0;
         if constexpr (plastic) {
           const Mat3 Dd = deviator(0.5 * (L3 + L3.transpose()));

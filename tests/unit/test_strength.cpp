@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "api/simulation.hpp"
@@ -149,6 +150,40 @@ TEST_CASE("strength: Jaumann elastic rate is 2 mu dev(D) dt from S = 0", "[stren
     CHECK(S(0, 0) == Approx(0.5 * mu * g * g * dt * dt).epsilon(1e-9));
     CHECK(S(1, 1) == Approx(-0.5 * mu * g * g * dt * dt).epsilon(1e-9));
   }
+}
+
+TEST_CASE("strength: the planar Jaumann update is the general one, bit for bit, on planar tensors", "[strength]") {
+  // 1-D and 2-D runs take jaumann_update_planar (constitutive_pass.hpp,
+  // plane_stress.hpp): it must be the general update with its exact-zero
+  // terms left out, for any in-plane L (with or without a zz rate, as in
+  // plane stress) and any planar S, on and after many steps.
+  std::uint64_t seed = 12345;
+  auto uniform = [&seed]() {  // a fixed LCG: the same draws on every platform
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(seed >> 11) * 0x1.0p-53 * 2.0 - 1.0;
+  };
+  const double mu = 26e9, dt = 2e-8;
+  int compared = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Mat3 L = Mat3::Zero(), S = Mat3::Zero();
+    L(0, 0) = 1e4 * uniform(); L(0, 1) = 1e4 * uniform(); L(1, 0) = 1e4 * uniform(); L(1, 1) = 1e4 * uniform();
+    if (trial % 2) L(2, 2) = 1e4 * uniform();
+    S(0, 0) = 1e8 * uniform(); S(1, 1) = 1e8 * uniform(); S(2, 2) = -S(0, 0) - S(1, 1);
+    S(0, 1) = S(1, 0) = 1e8 * uniform();
+    Mat3 Sg = S, Sp = S;
+    for (int step = 0; step < 50; ++step) {
+      Sg = jaumann_update(Sg, L, mu, dt);
+      Sp = jaumann_update_planar(Sp, L, mu, dt);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+          INFO("trial " << trial << " step " << step << " entry " << r << c);
+          REQUIRE(Sp(r, c) == Sg(r, c));  // == : equal bits, or zeros of either sign
+          ++compared;
+        }
+    }
+    CHECK(Sg(0, 0) != S(0, 0));  // the update did change S (a copy would pass the equality)
+  }
+  CHECK(compared == 200 * 50 * 9);
 }
 
 TEST_CASE("strength (engine, 2-D): simple shear gives the Jaumann solution, S_xx = -S_yy = mu (1 - cos gamma)",
