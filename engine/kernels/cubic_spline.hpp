@@ -2,6 +2,7 @@
 //   f(q) = 1 - 1.5 q^2 + 0.75 q^3   (0 <= q < 1)
 //        = 0.25 (2 - q)^3           (1 <= q < 2),   W = sigma_d / h^d f(q)
 #pragma once
+#include <cmath>
 #include <numbers>
 
 #include "core/types.hpp"
@@ -29,23 +30,37 @@ struct CubicSpline {
     else if (q < 2.0) { const Real t = 2.0 - q; f = 0.25 * t * t * t; }
     return norm(h) * f;
   }
-  // W and (dW/dr)/r together, with one division for 1/h (pair loops
-  // evaluate them for every pair in every pass; W() and dWdr() take four).
-  // Equal to W(r, h) and dWdr(r, h)/r to round-off.
-  static void W_F(Real r, Real h, Real& W, Real& F) { W_F_inv(r, 1.0 / h, W, F); }
-  // The same from ih = 1/h (a pair loop whose h_i = h_j takes 1/h_i, kept
-  // per particle, and saves the division: parallel/pair_loop.hpp).
-  static void W_F_inv(Real r, Real ih, Real& W, Real& F) {
+  // W and F = (dW/dr)/r together from r^2 and ih = 1/h, for the pair loops
+  // (parallel/pair_loop.hpp), which evaluate them for every pair slot in
+  // every pass and are bound by the divider (square root and division):
+  //   q >= 2 (a Verlet skin's candidate, about a third of the slots in 2-D):
+  //          W = F = 0 from r^2 alone, no square root, no division;
+  //   q < 1: F = sigma ih^(D+2) (df/q), df/q = -3 + 2.25 q a polynomial:
+  //          a square root (for q), no division;
+  //   else:  F = sigma ih^(D+1) df / r, one division.
+  // W is bitwise W_F's of session 6; F equals dWdr(r, h)/r to round-off
+  // (tests/unit/test_kernel_pair.cpp), and 0 at r = 0 (a select, not a
+  // branch: grad W = F x_ij is 0 there either way).
+  static void W_F_r2(Real r2, Real ih, Real& W, Real& F) {
+    W = 0.0;
+    F = 0.0;
+    if (!(r2 * (ih * ih) < 4.0)) return;
+    const Real r = std::sqrt(r2);
     const Real q = r * ih;
     Real ihd = ih;
     for (int k = 1; k < D; ++k) ihd *= ih;
     const Real nrm = sigma() * ihd;
-    Real f = 0.0, df = 0.0;
-    if (q < 1.0) { f = 1.0 - 1.5 * q * q + 0.75 * q * q * q; df = -3.0 * q + 2.25 * q * q; }
-    else if (q < 2.0) { const Real t = 2.0 - q; f = 0.25 * t * t * t; df = -0.75 * t * t; }
-    W = nrm * f;
-    F = r > 0 ? nrm * ih * df / r : 0.0;
+    if (q < 1.0) {
+      W = nrm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+      F = r2 > 0 ? nrm * (ih * ih) * (-3.0 + 2.25 * q) : 0.0;  // 0 at r = 0, as dWdr/r is taken there
+    } else if (q < 2.0) {
+      const Real t = 2.0 - q;
+      W = nrm * (0.25 * t * t * t);
+      F = nrm * ih * (-0.75 * t * t) / r;
+    }
   }
+  // The same from r and h (tests, tools).
+  static void W_F(Real r, Real h, Real& W, Real& F) { W_F_r2(r * r, 1.0 / h, W, F); }
   // dW/dr
   static Real dWdr(Real r, Real h) {
     const Real q = r / h;

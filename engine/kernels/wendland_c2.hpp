@@ -6,6 +6,7 @@
 // Positive Fourier transform: no pairing instability at large hdx, the reason
 // to prefer it over the cubic spline for 2-D and 3-D solids.
 #pragma once
+#include <cmath>
 #include <numbers>
 
 #include "core/types.hpp"
@@ -33,14 +34,16 @@ struct WendlandC2 {
     if constexpr (D == 1) return norm(h) * t * t * t * (1.0 + 3.0 * u);
     else return norm(h) * t * t * t * t * (1.0 + 4.0 * u);
   }
-  // W and (dW/dr)/r together, one division for 1/h (see cubic_spline.hpp).
-  static void W_F(Real r, Real h, Real& W, Real& F) { W_F_inv(r, 1.0 / h, W, F); }
-  // The same from ih = 1/h (a pair loop whose h_i = h_j takes 1/h_i, kept
-  // per particle, and saves the division: parallel/pair_loop.hpp).
-  static void W_F_inv(Real r, Real ih, Real& W, Real& F) {
-    const Real u = 0.5 * r * ih;
+  // W and F = (dW/dr)/r together from r^2 and ih = 1/h (see cubic_spline.hpp):
+  // with u = r ih / 2, dW/dr / r = W'(u) ih / (2 r) = (W'(u)/u) ih^2 / 4, and
+  // W'(u)/u is a polynomial, so no division; beyond the support (u >= 1)
+  // no square root either. F equals dWdr(r, h)/r to round-off, and 0 at
+  // r = 0 (grad W = F x_ij is 0 there either way).
+  static void W_F_r2(Real r2, Real ih, Real& W, Real& F) {
     W = 0.0;
     F = 0.0;
+    if (!(r2 * (ih * ih) < 4.0)) return;
+    const Real u = 0.5 * std::sqrt(r2) * ih;
     if (u >= 1.0) return;
     Real ihd = ih;
     for (int k = 1; k < D; ++k) ihd *= ih;
@@ -48,12 +51,14 @@ struct WendlandC2 {
     const Real t = 1.0 - u;
     if constexpr (D == 1) {
       W = nrm * t * t * t * (1.0 + 3.0 * u);
-      F = r > 0 ? nrm * (-12.0 * u * t * t) * 0.5 * ih / r : 0.0;
+      F = r2 > 0 ? nrm * (ih * ih) * (-3.0 * t * t) : 0.0;
     } else {
       W = nrm * t * t * t * t * (1.0 + 4.0 * u);
-      F = r > 0 ? nrm * (-20.0 * u * t * t * t) * 0.5 * ih / r : 0.0;
+      F = r2 > 0 ? nrm * (ih * ih) * (-5.0 * t * t * t) : 0.0;
     }
   }
+  // The same from r and h (tests, tools).
+  static void W_F(Real r, Real h, Real& W, Real& F) { W_F_r2(r * r, 1.0 / h, W, F); }
   static Real dWdr(Real r, Real h) {
     const Real u = 0.5 * r / h;
     if (u >= 1.0) return 0.0;

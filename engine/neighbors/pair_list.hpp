@@ -86,10 +86,9 @@ class PairList {
   template <class Kernel>
   Pair<D> pair(int i, int j) const {
     const Vec xij = (*x_)[i] - (*x_)[j];
-    const Real r = std::sqrt(xij.squaredNorm());
     const Real hij = 0.5 * ((*h_)[i] + (*h_)[j]);
     Real W, F;
-    Kernel::W_F(r, hij, W, F);
+    Kernel::W_F_r2(xij.squaredNorm(), 1.0 / hij, W, F);
     return {i, j, W, F, xij};
   }
 

@@ -90,7 +90,8 @@ struct StoredGeometry {
 // with; ih: 1/h per particle (inverse_h()). Where h_i = h_j (nearly every
 // pair of a scene of one spacing) h_ij = (h_i + h_j)/2 is h_i exactly, so
 // 1/h_ij is ih_i: one division per pair fewer, and the pair loops are
-// bound by the divider (sqrt and two divisions per kernel evaluation).
+// bound by the divider (the kernel, W_F_r2, takes its square root and
+// division only where the pair needs them).
 template <int D, class K>
 struct KernelGeometry {
   const typename Dim<D>::Vec* x;
@@ -98,10 +99,9 @@ struct KernelGeometry {
   const Real* ih;
   Pair<D> operator()(std::size_t, int i, int j) const {
     const typename Dim<D>::Vec xij = x[i] - x[j];
-    const Real r = std::sqrt(xij.squaredNorm());
     const Real hi = h[i], hj = h[j];
     Real W, F;
-    K::W_F_inv(r, hi == hj ? ih[i] : 1.0 / (0.5 * (hi + hj)), W, F);
+    K::W_F_r2(xij.squaredNorm(), hi == hj ? ih[i] : 1.0 / (0.5 * (hi + hj)), W, F);
     return {i, j, W, F, xij};
   }
 };
