@@ -45,14 +45,17 @@ struct ViscosityParams {
 
 // Artificial stress weight f_ij^n = (W_ij / W(dx_ij, h_ij))^n with
 // dx_ij = h_ij / hdx, so W(dx_ij, h_ij) = w_dx / h_ij^D for the constant
-// w_dx = W(1/hdx, 1). Kernel-independent given w_dx.
+// w_dx = W(1/hdx, 1). Kernel-independent given w_dx. The pair loops take
+// 1/w_dx, kept once (iw_dx, from w_dx as given: a default member initializer
+// sees the members before it), instead of a division per pair.
 template <int D>
 struct ArtificialStressWeight {
   Real w_dx = 1.0, n = 4.0;
+  Real iw_dx = 1.0 / w_dx;
   Real operator()(Real W, Real hij) const {
     Real hd = hij;
     for (int k = 1; k < D; ++k) hd *= hij;
-    const Real q = W * hd / w_dx;
+    const Real q = W * hd * iw_dx;
     if (n == 4.0) { const Real q2 = q * q; return q2 * q2; }
     return std::pow(q, n);
   }
@@ -95,15 +98,19 @@ template <int D, bool AV, bool ArtStress, bool Switch, bool Volume, class PV, cl
     const Real vx = vij.dot(pr.xij);
     if (vx < 0) {
       const Real hij = 0.5 * (P.h[i] + P.h[j]);
-      const Real mu = hij * vx / (pr.xij.squaredNorm() + eta2 * hij * hij);
       const Real cbar = 0.5 * (P.c[i] + P.c[j]);
       const Real rhobar = 0.5 * (P.rho[i] + P.rho[j]);
+      // mu's and Pi's denominators from one division, 1/(den rhobar): the
+      // divider bounds this loop
+      const Real den = pr.xij.squaredNorm() + eta2 * hij * hij;
+      const Real inv = 1.0 / (den * rhobar);
+      const Real mu = hij * vx * (rhobar * inv);
       Real alpha = av.alpha, beta = av.beta;
       if constexpr (Switch) {
         alpha = 0.5 * (P.alpha_av[i] + P.alpha_av[j]);
-        beta = av.beta * alpha / av.alpha;
+        beta = (av.beta / av.alpha) * alpha;  // the quotient is loop-invariant: no division per pair
       }
-      const Real Pi = (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+      const Real Pi = (-alpha * cbar * mu + beta * mu * mu) * (den * inv);
       const Vec fa = -Pi * g;
       out.f += fa;
       out.fshared += fa;
