@@ -400,15 +400,19 @@ double Engine<D>::next_dt() const {
   const bool av = P_.fields.viscosity;
   const Real alpha = scene_.viscosity.alpha, beta = scene_.viscosity.beta;
   Real dt = std::numeric_limits<Real>::infinity();
+  // the acceleration limit 0.25 sqrt(h/|a|) from min h^2/|a|^2, its two
+  // square roots taken once after the loop instead of per particle
+  Real ha2 = std::numeric_limits<Real>::infinity();
   const long n = static_cast<long>(P_.owned);
-#pragma omp parallel for schedule(static) reduction(min : dt) if (n > 4096)
+#pragma omp parallel for schedule(static) reduction(min : dt, ha2) if (n > 4096)
   for (long i = 0; i < n; ++i) {
     Real denom = P_.c[i] + P_.v[i].norm();
     if (av) denom += 1.2 * (alpha * P_.c[i] + beta * P_.mu_max[i]);
     dt = std::min(dt, scene_.cfl * P_.h[i] / denom);
-    const Real acc = P_.fixed[i] ? 0.0 : P_.a[i].norm();  // a fixed particle's a is not applied
-    if (acc > 0) dt = std::min(dt, 0.25 * std::sqrt(P_.h[i] / acc));
+    const Real a2 = P_.fixed[i] ? 0.0 : P_.a[i].squaredNorm();  // a fixed particle's a is not applied
+    if (a2 > 0) ha2 = std::min(ha2, P_.h[i] * P_.h[i] / a2);
   }
+  if (ha2 < std::numeric_limits<Real>::infinity()) dt = std::min(dt, 0.25 * std::sqrt(std::sqrt(ha2)));
   return dt;
 }
 
