@@ -81,6 +81,10 @@ int sim_body(lua_State* L) {
   body.dx = opt.required_number("dx", Range::positive());
   body.fixed = opt.boolean("fixed").value_or(false);
   const auto origin = opt.vector("origin", dim);
+  // Storage order of the body's particles: the lattice's (x fastest), or a
+  // fixed pseudo-random permutation of it (benchmarks and tests of
+  // reorder_every; the deck's results do not depend on it beyond round-off).
+  const bool shuffled = opt.choice<bool>("order", {{"lattice", false}, {"shuffled", true}}).value_or(false);
 
   Vec3 velocity{0, 0, 0};
   int velocity_fn = 0;
@@ -118,6 +122,7 @@ int sim_body(lua_State* L) {
     throw OptionError("body '" + body.name + "': the shape holds no particle at dx = " + number_text(body.dx) +
                       " (is the shape smaller than dx, or is its predicate never true?)");
 
+  if (shuffled) shuffle_points(body.x, 0x5eed0000u + static_cast<std::uint64_t>(sim.scene.bodies.size()));
   if (velocity_fn)
     velocities_from_function(L, velocity_fn, body, dim, opt);
   else

@@ -171,6 +171,8 @@ int simulation(lua_State* L) {
     sc.planar = *opt.choice<Planar>("planar", {{"plane-strain", Planar::Strain}, {"plane-stress", Planar::Stress}});
     if (sc.dim != 2) opt.fail("planar", "applies to dim = 2 only (this simulation has dim = " + std::to_string(sc.dim) + ")");
   }
+  // particle reordering along a Morton curve: every N steps (0 = never)
+  sc.reorder_every = static_cast<long>(opt.integer("reorder_every", Range::at_least(0)).value_or(sc.reorder_every));
   read_output(opt, sc.output);
   read_guards(opt, sc);
   opt.finish();

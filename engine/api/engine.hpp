@@ -76,6 +76,9 @@ class Engine final : public Simulation, private StepView {
   void write_checkpoint();
   void save_state(CheckpointWriter& w) const;
   void load_state(const CheckpointReader& r);
+  // Space-filling-curve reordering (api/engine_reorder.hpp).
+  void maybe_reorder();
+  void reorder_particles();
   void call_hooks();
   void write_snapshot();
   std::pair<std::size_t, std::size_t> range(const Selection& sel) const;
@@ -119,7 +122,8 @@ class Engine final : public Simulation, private StepView {
 
   CheckpointPolicy checkpoint_;
   double next_checkpoint_ = 0;  // simulated time
-  bool checkpoint_pending_ = false;  // due: written after the next step, which rebuilds the neighbour list
+  bool checkpoint_pending_ = false;
+  long reorders_ = 0;  // reorders so far (the constructor's included)  // due: written after the next step, which rebuilds the neighbour list
   std::chrono::steady_clock::time_point last_checkpoint_wall_;
   std::string last_checkpoint_;
 };

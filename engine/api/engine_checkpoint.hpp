@@ -318,6 +318,15 @@ void Engine<D>::load_state(const CheckpointReader& r) {
   for (std::size_t i = 0; i < P_.owned; ++i)
     need(P_.body[i] == static_cast<int>(std::upper_bound(body_begin_.begin(), body_begin_.end(), i) - body_begin_.begin()) - 1,
          "particles are not in their bodies' order");
+  {
+    // ids: a permutation of the build order (reordered runs store arrays in their current order)
+    std::vector<unsigned char> seen(P_.owned, 0);
+    for (std::size_t i = 0; i < P_.owned; ++i) {
+      const int q = P_.id[i];
+      need(q >= 0 && static_cast<std::size_t>(q) < P_.owned && !seen[q], "particle ids are not a permutation");
+      seen[q] = 1;
+    }
+  }
 
   // the pair list from the restored positions (mirror ghosts included), as
   // the checkpointed step built it

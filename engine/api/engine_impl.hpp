@@ -72,6 +72,9 @@ template <int D>
 Engine<D>::Engine(SceneSpec scene) : scene_(std::move(scene)) {
   if (scene_.integrator == IntegratorKind::PredictorCorrector) integrator_.template emplace<PredictorCorrector<D>>();
   build_particles();
+  if (scene_.reorder_every < 0)
+    throw SceneError("reorder_every", "reorder_every must be 0 (never reorder) or a number of steps >= 1");
+  if (scene_.reorder_every > 0) reorder_particles();  // before any pass keeps an index
   build_pipeline();
   const int nb = static_cast<int>(scene_.bodies.size());
   body_pair_force_.assign(nb * nb, Vec::Zero());
@@ -80,6 +83,7 @@ Engine<D>::Engine(SceneSpec scene) : scene_(std::move(scene)) {
   ctx_->bodies = nb;
   ctx_->cut_pairs = &cut_pairs_;
   ctx_->store = &pair_store_;
+  if (scene_.reorder_every > 0) ctx_->reorder_point = [this] { maybe_reorder(); };
   getters_ = scalar_fields(P_);
   for (const auto& f : scene_.output.fields)
     if (!getters_.count(f) && f != "x" && f != "v" && f != "a" && f != "S" && f != "a_av")
@@ -153,6 +157,7 @@ void Engine<D>::build_particles() {
       P_.body[k] = static_cast<int>(b);
       P_.material[k] = body.material;
       P_.fixed[k] = body.fixed ? 1 : 0;
+      P_.id[k] = static_cast<int>(k);
       if (fs.av_switch) P_.alpha_av[k] = scene_.viscosity.alpha;
     }
     body_begin_.push_back(k);
@@ -381,6 +386,11 @@ std::string Engine<D>::describe() const {
   for (Stage s : {Stage::Work, Stage::Neighbours, Stage::Pair1, Stage::Constitutive, Stage::Eos, Stage::Pair2, Stage::Correction})
     for (const auto& p : pipe_.passes())
       if (p->stage() == s) o << "  [" << stage_name(s) << "] " << p->name() << ": " << p->terms() << "\n";
+  o << "particle order: ";
+  if (scene_.reorder_every > 0)
+    o << "Morton curve over cells of h, within each body: at the start and every " << scene_.reorder_every
+      << " step(s) (reorder_every = " << scene_.reorder_every << "; field id keeps the build order)\n";
+  else o << "build order (reorder_every = 0)\n";
   o << "fields:";
   for (const auto& f : P_.allocated()) o << " " << f;
   o << "\n";
@@ -620,7 +630,7 @@ void Engine<D>::write_snapshot() {
   };
   std::vector<std::string> want = scene_.output.fields;
   if (want.empty()) {
-    want = {"x", "v", "a", "rho", "p", "e", "c", "m", "h", "body", "sigma_xx"};
+    want = {"x", "v", "a", "rho", "p", "e", "c", "m", "h", "body", "id", "sigma_xx"};
     if (P_.fields.strength) want.insert(want.end(), {"S", "eps_p", "von_mises"});
     if (P_.fields.viscosity) want.push_back("a_av");
   }
@@ -853,3 +863,4 @@ void Engine<D>::record(const std::string& name, double value) {
 }  // namespace sphlua
 
 #include "api/engine_checkpoint.hpp"
+#include "api/engine_reorder.hpp"

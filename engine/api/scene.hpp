@@ -187,6 +187,11 @@ struct SceneSpec {
   // 3-D. Not a deck option: for tests and benchmarks (Store is compiled for
   // 1-D and 2-D only); bitwise the same results either way.
   PairStorage pair_storage = PairStorage::Default;
+  // Reorder the particles along a space-filling curve (particles/reorder.hpp)
+  // once at the start and then every reorder_every steps (api/
+  // engine_reorder.hpp says why steps); 0: never (storage stays in build
+  // order). Results agree with an unreordered run to round-off.
+  long reorder_every = 0;
   ArtificialStressSpec artificial_stress;
   XsphSpec xsph;
   std::vector<PlaneSpec> planes;

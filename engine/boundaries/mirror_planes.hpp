@@ -89,7 +89,7 @@ class MirrorGhosts {
       const auto& pl = planes_[plane_of_[g]];
       P.x[k] = P.x[i] - 2.0 * (P.x[i] - pl.point).dot(pl.n) * pl.n;
       P.m[k] = P.m[i]; P.h[k] = P.h[i]; P.rho0[k] = P.rho0[i];
-      P.body[k] = P.body[i]; P.material[k] = P.material[i]; P.fixed[k] = 1;
+      P.body[k] = P.body[i]; P.material[k] = P.material[i]; P.fixed[k] = 1; P.id[k] = P.id[i];
     }
     sync_velocity(P);
     sync_state(P);

@@ -32,6 +32,7 @@ std::map<std::string, ScalarGetter> scalar_fields(const Particles<D>& P) {
   f["body"] = [&P](std::size_t i) { return static_cast<Real>(P.body[i]); };
   f["material"] = [&P](std::size_t i) { return static_cast<Real>(P.material[i]); };
   f["fixed"] = [&P](std::size_t i) { return static_cast<Real>(P.fixed[i]); };
+  f["id"] = [&P](std::size_t i) { return static_cast<Real>(P.id[i]); };
   // Cauchy stress (tension positive): -p I + S
   for (int a = 0; a < 3; ++a)
     for (int b = a; b < 3; ++b) {

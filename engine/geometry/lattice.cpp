@@ -22,6 +22,7 @@
 //    face end up dx apart across it (interleaved, not overlapping). Bodies
 //    that must share one global lattice should pass a common origin.
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -95,6 +96,27 @@ std::vector<Vec3> lattice_fill(const Shape& shape, int dim, double dx, const Vec
     }
   }
   return out;
+}
+
+std::vector<std::size_t> shuffled_order(std::size_t n, std::uint64_t seed) {
+  std::vector<std::size_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = k;
+  std::uint64_t state = seed;
+  auto next = [&state] {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  for (std::size_t k = n; k > 1; --k) std::swap(order[k - 1], order[next() % k]);
+  return order;
+}
+
+void shuffle_points(std::vector<Vec3>& points, std::uint64_t seed) {
+  const std::vector<std::size_t> order = shuffled_order(points.size(), seed);
+  std::vector<Vec3> out(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) out[k] = points[order[k]];
+  points = std::move(out);
 }
 
 }  // namespace sphlua

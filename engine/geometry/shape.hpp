@@ -2,6 +2,7 @@
 // into particle positions. Dimension-agnostic: points are Vec3, unused
 // components are zero.
 #pragma once
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -42,5 +43,10 @@ ShapePtr make_predicate(const Bounds& box, std::function<bool(const Vec3&)> insi
 // that two touching bodies get interleaving, not overlapping, particles.
 std::vector<Vec3> lattice_fill(const Shape& shape, int dim, double dx);
 std::vector<Vec3> lattice_fill(const Shape& shape, int dim, double dx, const Vec3& origin);
+// The points in a pseudo-random order from `seed` (Fisher-Yates over a
+// splitmix64 stream: the same on every platform). For scenes stored in an
+// order unrelated to space (benchmarks and tests of the particle reorder).
+std::vector<std::size_t> shuffled_order(std::size_t n, std::uint64_t seed);
+void shuffle_points(std::vector<Vec3>& points, std::uint64_t seed);
 
 }  // namespace sphlua

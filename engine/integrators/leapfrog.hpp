@@ -49,6 +49,7 @@ class Leapfrog {
       for_each_particle(n, [&](std::size_t i) { P.x[i] += dt * (P.v[i] + P.v_xsph[i]); });
     else
       for_each_particle(n, [&](std::size_t i) { P.x[i] += dt * P.v[i]; });
+    if (ctx.reorder_point) ctx.reorder_point();  // the old pairs are done with
     pipe.run(Stage::Neighbours, ctx);
     pipe.run(Stage::Pair1, ctx);
     for_each_particle(n, [&](std::size_t i) {

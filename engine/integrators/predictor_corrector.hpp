@@ -38,6 +38,8 @@ class PredictorCorrector {
     auto& P = ctx.P;
     const std::size_t n = P.owned;
     const Real half = 0.5 * dt;
+    // before save(): the start-of-step copies are indexed like the particles
+    if (ctx.reorder_point) ctx.reorder_point();
     save(P);
     // predictor: q* = q^n + dt/2 r^n (the constitutive update from the current S)
     ctx.dt = half;

@@ -167,6 +167,11 @@ class PairList {
     update<Kernel>(x, h, nullptr, owned, true);
   }
 
+  // The particles were renumbered (particles/reorder.hpp): the candidates
+  // and their reference positions mean nothing now; rebuild_due() says so
+  // until the next update rebuilds.
+  void invalidate() { n_built_ = static_cast<std::size_t>(-1); }
+
   // Whether the candidates must be rebuilt before the next update: the
   // particle count changed, or a particle moved more than the skin allows.
   bool rebuild_due(const std::vector<Vec>& x, std::size_t owned) const {

@@ -17,7 +17,7 @@ void visit_fields(P& p, F&& f) {
   f("x", p.x); f("v", p.v); f("a", p.a);
   f("m", p.m); f("rho", p.rho); f("e", p.e); f("h", p.h); f("c", p.c); f("p", p.p); f("drho", p.drho);
   f("de_old", p.de_old); f("de_new", p.de_new); f("de", p.de);
-  f("rho0", p.rho0); f("body", p.body); f("material", p.material); f("fixed", p.fixed);
+  f("rho0", p.rho0); f("body", p.body); f("material", p.material); f("fixed", p.fixed); f("id", p.id);
   if (p.fields.strength) { f("S", p.S); f("L", p.L); f("eps_p", p.eps_p); }
   if (p.fields.viscosity) { f("a_av", p.a_av); f("de_av", p.de_av); f("mu_max", p.mu_max); }
   if (p.fields.correction) { f("a_av_smooth", p.a_av_smooth); f("de_av_smooth", p.de_av_smooth); }

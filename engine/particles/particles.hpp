@@ -37,6 +37,12 @@ struct Particles {
   std::vector<Real> rho0;          // reference density of the particle's material
   std::vector<int> body, material;
   std::vector<unsigned char> fixed;
+  // Stable particle id: the index in the order the scene built the particles
+  // (bodies in order, each body's lattice order). Storage order changes when
+  // the particles are reordered along a space-filling curve
+  // (particles/reorder.hpp); id follows each particle, so output and decks
+  // can follow particles across steps. Ghost rows hold their source's id.
+  std::vector<int> id;
   // strength
   std::vector<Mat3> S;             // deviatoric stress
   std::vector<Mat> L;              // velocity gradient dv^a/dx^b
@@ -77,7 +83,7 @@ struct Particles {
   void resize_all(std::size_t n) {
     for (auto* f : {&x, &v, &a}) grow(*f, n, Vec::Zero().eval());
     for (auto* f : {&m, &rho, &e, &h, &c, &p, &drho, &de_old, &de_new, &de, &rho0}) grow(*f, n, 0.0);
-    grow(body, n, 0); grow(material, n, 0); grow(fixed, n, static_cast<unsigned char>(0));
+    grow(body, n, 0); grow(material, n, 0); grow(fixed, n, static_cast<unsigned char>(0)); grow(id, n, -1);
     if (fields.strength) { grow(S, n, Mat3::Zero().eval()); grow(L, n, Mat::Zero().eval()); grow(eps_p, n, 0.0); }
     if (fields.viscosity) { grow(a_av, n, Vec::Zero().eval()); grow(de_av, n, 0.0); grow(mu_max, n, 0.0); }
     if (fields.correction) { grow(a_av_smooth, n, Vec::Zero().eval()); grow(de_av_smooth, n, 0.0); }
@@ -112,7 +118,7 @@ struct Particles {
 
   std::vector<std::string> allocated() const {
     std::vector<std::string> out{"x", "v", "a", "m", "rho", "e", "h", "c", "p", "drho", "de_old", "de_new", "de",
-                                 "rho0", "body", "material", "fixed"};
+                                 "rho0", "body", "material", "fixed", "id"};
     if (fields.strength) out.insert(out.end(), {"S", "L", "eps_p"});
     if (fields.viscosity) out.insert(out.end(), {"a_av", "de_av", "mu_max"});
     if (fields.correction) out.insert(out.end(), {"a_av_smooth", "de_av_smooth"});

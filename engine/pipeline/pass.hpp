@@ -3,6 +3,7 @@
 // pass, hence no loop and no branch in anybody else's loop.
 #pragma once
 #include <chrono>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -62,6 +63,11 @@ struct StepContext {
   // Per-slot values kept between pair passes (the "store" policy,
   // neighbors/pair_store.hpp); invalidated by the neighbour pass.
   PairStore<D>* store = nullptr;
+  // Called by the integrator where the particles may be reordered: no
+  // per-pair value of the old pair list is read again before the next
+  // neighbour pass (leapfrog: after the work pass and the drift; predictor-
+  // corrector: at the start of the step). Empty: no reordering.
+  std::function<void()> reorder_point = nullptr;
 };
 
 template <int D>
