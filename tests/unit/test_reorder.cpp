@@ -27,35 +27,14 @@ using TempDir = sphlua::test::TempDir;
 
 namespace {
 
-// Two 2-D blocks colliding next to a wall (the checkpoint test's scene):
-// strength, AV with a switch, the conservative correction, artificial
-// stress, XSPH, compression-only contact and a mirror plane, each with
-// state of its own that a reorder must carry along.
+// The checkpoint test's scene (test_support.hpp): strength, AV with a
+// switch, the conservative correction, artificial stress, XSPH,
+// compression-only contact and a mirror plane, each with state of its own
+// that a reorder must carry along.
 SceneSpec blocks(IntegratorKind integrator = IntegratorKind::Leapfrog) {
-  SceneSpec s;
-  s.dim = 2;
-  s.dt = 2e-8;
-  s.max_steps = 1000;
-  s.integrator = integrator;
-  s.viscosity.av_switch = AvSwitch::MorrisMonaghan;
-  s.correction.kind = CorrectionKind::ShawReid;
-  s.correction.form = CorrectionForm::Conservative;
-  s.artificial_stress.enabled = true;
-  s.xsph.enabled = true;
+  SceneSpec s = sphlua::test::colliding_blocks(integrator);
   // a short skin: the list is rebuilt every few steps, so the run reorders often
   s.neighbour_skin = 0.05;
-  s.materials.push_back(steel(0.3e9));
-  const double dx = 0.5e-3;
-  for (int k = 0; k < 2; ++k) {
-    BodySpec b;
-    b.name = k == 0 ? "lower" : "upper";
-    b.dx = dx;
-    const double y0 = k == 0 ? 0.25e-3 : 4.25e-3;
-    b.x = lattice_fill(*make_rectangle({-2e-3, y0, 0}, {2e-3, y0 + 4e-3, 0}), 2, dx);
-    b.v.assign(b.x.size(), {k == 0 ? 0.0 : 30.0, k == 0 ? 0.0 : -300.0, 0});
-    s.bodies.push_back(b);
-  }
-  s.planes.push_back({"floor", {0, 0, 0}, {0, 1, 0}, PlaneKind::FreeSlip});
   return s;
 }
 

@@ -1,6 +1,7 @@
 // Helpers several engine tests share: a self-removing temporary directory,
 // a file read whole, the steel the 2-D tests use, and the uniaxially
-// strained block whose stress has a closed form.
+// strained block whose stress has a closed form, and the colliding blocks
+// that carry every kind of state (checkpoint and reorder tests).
 #pragma once
 #include <unistd.h>
 
@@ -87,6 +88,39 @@ inline SceneSpec velocity_block(const MaterialSpec& m, double a, double b, doubl
 // S_yy = S_zz = 2 mu k t / 3 while elastic.
 inline SceneSpec straining_block(const MaterialSpec& m, long steps = 20) {
   return velocity_block(m, -100.0, 0, 0, 0, steps);
+}
+
+// Two 2-D blocks colliding next to a wall with every effect that brings
+// state of its own: strength (S, L, eps_p), AV with the Morris-Monaghan
+// switch (alpha_av, Pi_ij), the conservative correction, artificial stress,
+// XSPH, compression-only contact (per-pair activity, contact states) and a
+// mirror plane (ghost particles and their sources). The checkpoint and the
+// reorder tests run it: whatever they carry across a restart or a
+// permutation, this scene has.
+inline SceneSpec colliding_blocks(IntegratorKind integrator = IntegratorKind::Leapfrog) {
+  SceneSpec s;
+  s.dim = 2;
+  s.dt = 2e-8;
+  s.max_steps = 1000;
+  s.integrator = integrator;
+  s.viscosity.av_switch = AvSwitch::MorrisMonaghan;
+  s.correction.kind = CorrectionKind::ShawReid;
+  s.correction.form = CorrectionForm::Conservative;
+  s.artificial_stress.enabled = true;
+  s.xsph.enabled = true;
+  s.materials.push_back(steel(0.3e9));
+  const double dx = 0.5e-3;
+  for (int k = 0; k < 2; ++k) {
+    BodySpec b;
+    b.name = k == 0 ? "lower" : "upper";
+    b.dx = dx;
+    const double y0 = k == 0 ? 0.25e-3 : 4.25e-3;
+    b.x = lattice_fill(*make_rectangle({-2e-3, y0, 0}, {2e-3, y0 + 4e-3, 0}), 2, dx);
+    b.v.assign(b.x.size(), {k == 0 ? 0.0 : 30.0, k == 0 ? 0.0 : -300.0, 0});
+    s.bodies.push_back(b);
+  }
+  s.planes.push_back({"floor", {0, 0, 0}, {0, 1, 0}, PlaneKind::FreeSlip});
+  return s;
 }
 
 // The particle nearest the origin (of body 0), as a one-particle selection.
