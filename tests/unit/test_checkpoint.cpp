@@ -12,14 +12,12 @@
 #include <sstream>
 
 #include "api/simulation.hpp"
-#include "geometry/shape.hpp"
 #include "io/checkpoint.hpp"
 #include "test_support.hpp"
 
 using namespace sphlua;
 namespace fs = std::filesystem;
 using sphlua::test::slurp;
-using sphlua::test::steel;
 using TempDir = sphlua::test::TempDir;
 
 namespace {

@@ -22,7 +22,6 @@
 using namespace sphlua;
 namespace fs = std::filesystem;
 using sphlua::test::slurp;
-using sphlua::test::steel;
 using TempDir = sphlua::test::TempDir;
 
 namespace {
