@@ -171,6 +171,10 @@ int simulation(lua_State* L) {
     sc.planar = *opt.choice<Planar>("planar", {{"plane-strain", Planar::Strain}, {"plane-stress", Planar::Stress}});
     if (sc.dim != 2) opt.fail("planar", "applies to dim = 2 only (this simulation has dim = " + std::to_string(sc.dim) + ")");
   }
+  // Verlet skin (fraction of the support): longer candidate lists against
+  // fewer rebuilds; 0 rebuilds every step. Up to 1: beyond it the candidate
+  // lists grow 4x (2-D) to 8x (3-D) for nothing.
+  sc.neighbour_skin = opt.number("neighbour_skin", sc.neighbour_skin, Range{0.0, 1.0, false, false});
   // particle reordering along a Morton curve: every N steps (0 = never)
   sc.reorder_every = static_cast<long>(opt.integer("reorder_every", Range::at_least(0)).value_or(sc.reorder_every));
   read_output(opt, sc.output);

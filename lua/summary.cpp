@@ -39,6 +39,7 @@ nlohmann::json summary_json(const DeckRecord& r) {
   j["threads"] = r.stats ? stats.threads : sphlua::threads();
   j["particle_steps_per_second"] = stats.particle_steps_per_second;
   j["pair_interactions_per_second"] = stats.pair_interactions_per_second;
+  j["neighbour_rebuilds"] = stats.neighbour_rebuilds;
   j["t_final"] = stats.t_final;
   j["stop_reason"] = r.stats ? stats.stop_reason : std::string("error");
   j["pass_time_s"] = nlohmann::json::object();

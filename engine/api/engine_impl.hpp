@@ -705,6 +705,7 @@ RunStats Engine<D>::run() {
   s.t_final = t_;
   s.stop_reason = reason;
   s.threads = threads();
+  s.neighbour_rebuilds = pairs_.rebuilds();
   s.pass_time_s = pipe_.times();
   for (const auto& [k, v] : extra_time_) s.pass_time_s[k] += v;
   double accounted = 0;

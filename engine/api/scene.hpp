@@ -174,14 +174,14 @@ struct SceneSpec {
   ViscositySpec viscosity;
   CorrectionSpec correction;
   ContactMode contact = ContactMode::CompressionOnly;
-  bool volume_continuity = false;
+  bool volume_continuity = false;  // continuity in the volume form (formulation.md 3)
   // Kernel-gradient correction of the velocity gradient (Randles & Libersky
   // 1996; physics/gradient_correction_pass.hpp). Needs a material with strength.
   bool gradient_correction = false;
   // Verlet skin as a fraction of the kernel support: pair candidates reach
   // (1 + skin) support h and are rebuilt when a particle has moved skin/2
   // support h_min; 0 rebuilds every step (neighbors/pair_list.hpp).
-  double neighbour_skin = 0.2;  // continuity in the volume form (formulation.md 3)
+  double neighbour_skin = 0.2;
   // Per-pair values kept between the leapfrog's pair passes, or recomputed
   // (neighbors/pair_store.hpp). Default: kept in 1-D and 2-D, recomputed in
   // 3-D. Not a deck option: for tests and benchmarks (Store is compiled for

@@ -85,6 +85,8 @@ void validate(const SceneSpec& s) {
   require(s.dim >= 1 && s.dim <= 3, "dim", "dim must be 1, 2 or 3");
   require(std::isfinite(s.hdx) && s.hdx > 0, "hdx", "hdx must be > 0");
   require(std::isfinite(s.cfl) && s.cfl > 0 && s.cfl <= 1, "cfl", "cfl must be in (0, 1]");
+  require(std::isfinite(s.neighbour_skin) && s.neighbour_skin >= 0 && s.neighbour_skin <= 1, "neighbour_skin",
+          "neighbour_skin must be in [0, 1] (a fraction of the kernel support)");
   require(std::isfinite(s.dt) && s.dt >= 0, "dt", "dt must be >= 0 (0: CFL time step)");
   require(s.t_end > 0 || s.max_steps > 0, "t_end", "give t_end > 0 or max_steps > 0");
   require(s.max_steps >= 0, "max_steps", "max_steps must be >= 0");

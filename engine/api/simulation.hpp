@@ -104,6 +104,7 @@ struct RunStats {
   double t_final = 0;
   std::string stop_reason;                  // "t_end", "max_steps" ("steps" under --steps), or a hook's reason
   int threads = 1;                          // engine threads of the run
+  long neighbour_rebuilds = 0;              // Verlet candidate rebuilds (the skin's trade: fewer, longer lists)
   std::map<std::string, double> pass_time_s;
 };
 

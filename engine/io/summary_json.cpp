@@ -13,6 +13,7 @@ std::string run_stats_json(const RunStats& stats, int indent) {
   j["particles"] = stats.particles;
   j["particle_steps_per_second"] = stats.particle_steps_per_second;
   j["pair_interactions_per_second"] = stats.pair_interactions_per_second;
+  j["neighbour_rebuilds"] = stats.neighbour_rebuilds;
   j["t_final"] = stats.t_final;
   j["stop_reason"] = stats.stop_reason;
   j["pass_time_s"] = nlohmann::json::object();
