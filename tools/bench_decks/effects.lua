@@ -7,9 +7,10 @@ local p = sph.params{
   strength = "none",           -- none | elastic | plastic
   av = false, correction = false, artificial_stress = 0.0, xsph = 0.0,
   t_end = 8e-5,
+  skin = 0.2,                  -- the Verlet skin (neighbour_skin)
 }
 local sim = sph.simulation{
-  dim = 2, name = "effects", hdx = 1.3, cfl = 0.3, t_end = p.t_end,
+  dim = 2, name = "effects", hdx = 1.3, cfl = 0.3, t_end = p.t_end, neighbour_skin = p.skin,
   viscosity = p.av and { alpha = 1.0, beta = 1.0 } or false,
   correction = p.correction and { kind = "shaw-reid", lambda = 1.0 } or "off",
   artificial_stress = p.artificial_stress > 0 and { eps = p.artificial_stress, n = 4 } or false,
