@@ -1,7 +1,9 @@
 // Simulation::create: checks the scene as a whole (each check names the deck
 // option at fault) and picks the engine for the scene's dimension.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "api/engine.hpp"
 #include "materials/eos.hpp"
@@ -119,6 +121,33 @@ void validate(const SceneSpec& s) {
     require(std::isfinite(b.dx) && b.dx > 0, "dx", who + "dx must be > 0");
     require(!b.x.empty(), "shape", who + "the shape holds no particle at this dx");
     require(b.v.size() == b.x.size(), "velocity", who + "one velocity per particle");
+    // A particle on (or behind) a mirror plane coincides with its own ghost
+    // image: W(0) in its density from the first step, and a wall row that
+    // the plane holds within microns of itself (measured: the effects bench
+    // deck had its first row on the wall; with XSPH and artificial stress it
+    // blew up at the wall corner after 1.3 us). The usual cause is a lattice
+    // with a site on the plane: sites are origin + (k + 1/2) dx.
+    for (const auto& pl : s.planes) {
+      double n2 = 0;
+      for (int d = 0; d < 3; ++d) n2 += pl.normal[d] * pl.normal[d];
+      const double inv = 1.0 / std::sqrt(n2);
+      std::size_t close = 0;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& x : b.x) {
+        double dist = 0;
+        for (int d = 0; d < 3; ++d) dist += (x[d] - pl.point[d]) * pl.normal[d] * inv;
+        if (dist < 0.25 * b.dx) ++close;
+        nearest = std::min(nearest, dist);
+      }
+      char where[96];
+      std::snprintf(where, sizeof where, "the nearest %s %.3g m", nearest < 0 ? "behind it by" : "at", std::abs(nearest));
+      require(close == 0, "origin",
+              who + std::to_string(close) + " particle(s) start within a quarter spacing of plane '" + pl.name +
+                  "' or behind it (" + where +
+                  "): a particle on a mirror plane coincides with its own ghost image. Lattice sites are origin + "
+                  "(k + 1/2) dx: for a face on the plane leave origin unset (the shape's lower bound), or move it by "
+                  "half a spacing");
+    }
     if (s.guards.domain_given)
       for (std::size_t i = 0; i < b.x.size(); ++i)
         for (int d = 0; d < s.dim; ++d)

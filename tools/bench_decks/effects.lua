@@ -25,6 +25,6 @@ local steel = sph.material{ name = "steel", rho0 = 7850.0,
   eos = { kind = "mie-grueneisen", C = 3630.0, S = 1.8, Gamma = 1.81 }, strength = strength }
 sim:body{ name = "block", material = steel, dx = p.dx,
   shape = sph.rectangle{ min = { -p.W / 2, 0 }, max = { p.W / 2, p.L } },
-  origin = { -p.W / 2 + p.dx / 2, p.dx / 2 }, velocity = { 0, -200.0 } }
+  velocity = { 0, -200.0 } }  -- the default origin: the first row half a spacing above the wall
 sim:plane{ name = "wall", point = { 0, 0 }, normal = { 0, 1 }, kind = "free-slip" }
 sim:run()

@@ -20,6 +20,6 @@ local steel = sph.material{ name = "steel", rho0 = p.rho0,
   strength = { kind = "von-mises", mu = p.mu, yield = p.yield } }
 sim:body{ name = "bar", material = steel, dx = p.dx,
   shape = sph.cylinder{ base = { 0, 0, 0 }, axis = { 0, 0, 1 }, radius = p.R, length = p.L },
-  origin = { p.dx / 2, p.dx / 2, p.dx / 2 }, velocity = { 0, 0, -p.v0 } }
+  origin = { 0, 0, 0 }, velocity = { 0, 0, -p.v0 } }  -- sites at (k + 1/2) dx: the first layer half a spacing above the wall
 sim:plane{ name = "wall", point = { 0, 0, 0 }, normal = { 0, 0, 1 }, kind = "free-slip" }
 sim:run()
