@@ -227,7 +227,7 @@ void Engine<D>::build_pipeline_with() {
     }, av, strength, art, contact, P_.fields.av_switch, volume, store, xsph_fused));
   if (mirror) pipe_.add(std::make_unique<MirrorPass<D>>(mirror, MirrorHook::Rebuild));
   pairs_.skin = scene_.neighbour_skin;
-  pipe_.add(std::make_unique<NeighbourPass<D, K>>(scene_.neighbour_skin));
+  pipe_.add(std::make_unique<NeighbourPass<D, K>>(scene_.neighbour_skin, store));
   pipe_.add(dispatch_bools([&]<bool S, bool C, bool Vol, bool St>() -> PassPtr {
     if constexpr (St && !kStoreCompiled<D>) return nullptr;
     else return std::make_unique<ContinuityPass<D, S, C, Vol, St>>(scene_.hdx);

@@ -45,6 +45,7 @@
 #include "kernels/cubic_spline.hpp"
 #include "kernels/wendland_c2.hpp"
 #include "neighbors/cell_grid.hpp"
+#include "neighbors/pair_store.hpp"
 
 namespace sphlua {
 
@@ -188,9 +189,15 @@ class PairList {
   // `force`), then those within the support fill the pair slots.
   // `body` (may be null: one body) keeps pairs between bodies far, so that
   // per-body sums in the pair loops stay serial.
+  // With `store` (the "store" policy, neighbors/pair_store.hpp) the same
+  // loop also evaluates the kernel of each pair it lists into the store's
+  // W and F (ih: 1/h per particle, inverse_h()): the filter has x_ij, r^2
+  // and h_j in hand already, which the first pair pass would load and
+  // compute again. The arithmetic is KernelGeometry's (parallel/pair_loop.hpp),
+  // so W and F are bitwise what that pass computed.
   template <class Kernel>
   void update(const std::vector<Vec>& x, const std::vector<Real>& h, const std::vector<int>* body, std::size_t owned,
-              bool force = false) {
+              bool force = false, PairStore<D>* store = nullptr, const Real* ih = nullptr) {
     static_assert(std::is_same_v<Kernel, CubicSpline<D>> || std::is_same_v<Kernel, WendlandC2<D>>,
                   "PairList::with_kernel knows the cubic spline and Wendland C2 only");
     wendland_ = std::is_same_v<Kernel, WendlandC2<D>>;
@@ -200,7 +207,15 @@ class PairList {
       rebuild<Kernel>(x, h, body, owned);
       force_rebuild = false;
     }
-    emit<Kernel>(x, h, body, owned);
+    if (store) {
+      store->invalidate();
+      store->W.resize(slots_);
+      store->F.resize(slots_);
+      emit<Kernel, true>(x, h, body, owned, store->W.data(), store->F.data(), ih);
+      store->geometry = true;
+    } else {
+      emit<Kernel, false>(x, h, body, owned, nullptr, nullptr, nullptr);
+    }
   }
 
  private:
@@ -275,8 +290,10 @@ class PairList {
     nblocks_ = std::max<std::size_t>(1, (owned + bs - 1) / bs);
   }
 
-  template <class Kernel>
-  void emit(const std::vector<Vec>& x, const std::vector<Real>& h, const std::vector<int>* body, std::size_t owned) {
+  // Geometry: W and F of each listed pair into Wk, Fk (by slot).
+  template <class Kernel, bool Geometry>
+  void emit(const std::vector<Vec>& x, const std::vector<Real>& h, const std::vector<int>* body, std::size_t owned,
+            Real* Wk, Real* Fk, const Real* ih) {
     const std::size_t bs = block_size_;
     const long nc = static_cast<long>(cj_.size());
     std::size_t total = 0, far = 0;
@@ -284,6 +301,8 @@ class PairList {
     for (long c = 0; c < nc; ++c) {
       const int* cj = cj_[c].data();
       int* pj = pj_[c].data();
+      Real* W = Geometry ? Wk + base_[c] : nullptr;
+      Real* F = Geometry ? Fk + base_[c] : nullptr;
       const std::size_t i1 = std::min(owned, (c + 1) * kChunk);
       for (std::size_t i = c * kChunk; i < i1; ++i) {
         const Vec xi = x[i];
@@ -294,16 +313,23 @@ class PairList {
         int front = s.begin, back = s.end;
         for (int k = s.begin; k < s.end; ++k) {
           const int j = cj[k];
-          const Real r2 = (xi - x[j]).squaredNorm();
-          const Real reach = Kernel::support * (0.5 * (hi + h[j]));
+          const Vec xij = xi - x[j];
+          const Real r2 = xij.squaredNorm();
+          const Real hj = h[j];
+          const Real reach = Kernel::support * (0.5 * (hi + hj));
           if (r2 >= reach * reach) continue;
           const bool near = static_cast<std::size_t>(j) < near_end && (!body || (*body)[i] == (*body)[j]);
-          if (near) pj[front++] = j;
-          else pj[--back] = j;
+          const int slot = near ? front++ : --back;
+          pj[slot] = j;
+          if constexpr (Geometry) Kernel::W_F_r2(r2, hi == hj ? ih[i] : 1.0 / (0.5 * (hi + hj)), W[slot], F[slot]);
         }
         s.near_end = front;
         s.far_begin = back;
         std::reverse(pj + back, pj + s.end);  // far pairs in candidate order too
+        if constexpr (Geometry) {
+          std::reverse(W + back, W + s.end);
+          std::reverse(F + back, F + s.end);
+        }
         total += static_cast<std::size_t>(front - s.begin + s.end - back);
         far += static_cast<std::size_t>(s.end - back);
       }

@@ -2,8 +2,9 @@
 // same pairs at the same positions (the "store" policy). Per step the
 // leapfrog visits each pair four times: continuity, momentum, and on the next
 // step (before the drift) the work of the old forces and XSPH. With "store",
-//  - the continuity pass keeps W and F = (dW/dr)/r per slot, so the momentum
-//    pass, the next work pass and XSPH skip the square root and the kernel
+//  - the neighbour pass's pair filter evaluates W and F = (dW/dr)/r per slot
+//    (where it has x_ij, r^2 and h_j in hand), so the continuity and momentum
+//    passes, the next work pass and XSPH skip the square root and the kernel
 //    (positions do not move between them; x_ij is recomputed, the same
 //    subtraction, so the pair is bitwise the one the kernel path gives);
 //  - the momentum pass keeps its force f and the split fi - fj per slot, so
@@ -14,9 +15,9 @@
 // "recompute" policy stays the default (README, Performance).
 //
 // Validity: the neighbour pass invalidates both parts (new pairs, new
-// positions); the continuity pass marks the geometry valid, the momentum
-// pass the forces. A pass that finds a part invalid fills it first with the
-// same arithmetic (kernel, pair_force()) and proceeds as usual: this happens
+// positions) and fills the geometry; the momentum pass marks the forces
+// valid. A pass that finds a part invalid fills it first with the same
+// arithmetic (kernel, pair_force()) and proceeds as usual: this happens
 // once, in the work pass of the first step after a restart (the checkpoint
 // holds no per-pair values; the restored run rebuilds the same pairs from the
 // same positions, so the refill is bitwise what the interrupted run stored).

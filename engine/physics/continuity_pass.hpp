@@ -27,8 +27,9 @@
 // gaining 60 % kinetic energy with AV off). Cut pairs are kept by particle pair (i, j) across
 // neighbour rebuilds (StepContext::cut_pairs, checkpointed) until they leave
 // the support. Pairs with a mirror ghost follow the body rule alone.
-// Reads: x, v, m, rho, h, body, body_pair_force, (p, S). Writes: drho, (L), (active, contact_closed, cut_pairs),
-// (store: W, F per pair slot).
+// Reads: x, v, m, rho, h, body, body_pair_force, (p, S), (store: W, F per pair
+// slot, which the neighbour pass fills). Writes: drho, (L), (active,
+// contact_closed, cut_pairs), (store: W, F where the neighbour pass did not).
 #pragma once
 #include "particles/particle_view.hpp"
 #include "physics/stress.hpp"
@@ -37,8 +38,9 @@
 
 namespace sphlua {
 
-// Store: W and F of every pair slot are kept for the later passes on the
-// same pairs (neighbors/pair_store.hpp).
+// Store: W and F of every pair slot, evaluated by the neighbour pass's
+// filter, are read from the store and serve the later passes on the same
+// pairs too (neighbors/pair_store.hpp).
 template <int D, bool Strength, bool Contact, bool Volume = false, bool Store = false>
 class ContinuityPass final : public Pass<D> {
  public:
@@ -66,20 +68,29 @@ class ContinuityPass final : public Pass<D> {
     });
     const Real* vol = vol_.data();
     if constexpr (Contact) decide_contact(ctx);
-    Real* Wk = nullptr;
-    Real* Fk = nullptr;
     if constexpr (Store) {
-      ctx.store->W.resize(ctx.pairs.slots());
-      ctx.store->F.resize(ctx.pairs.slots());
-      Wk = ctx.store->W.data();
-      Fk = ctx.store->F.data();
+      PairStore<D>& st = *ctx.store;
+      if (st.geometry) {
+        // the neighbour pass's filter evaluated W and F (PairList::update)
+        const Row<false> row{ParticleView<D>(P), vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data()};
+        for_each_row_with(ctx.pairs, StoredGeometry<D>{P.x.data(), st.W.data(), st.F.data()}, row);
+      } else {
+        st.W.resize(ctx.pairs.slots());
+        st.F.resize(ctx.pairs.slots());
+        const Row<true> row{ParticleView<D>(P), vol, P.drho.data(), P.L.data(), st.W.data(), st.F.data(),
+                            ctx.active.data()};
+        ctx.pairs.with_kernel([&]<class K>(K) {
+          for_each_row_with(ctx.pairs, KernelGeometry<D, K>{P.x.data(), P.h.data(), inverse_h(P.h, ih_)}, row);
+        });
+        st.geometry = true;
+      }
+    } else {
+      const Row<false> row{ParticleView<D>(P), vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data()};
+      ctx.pairs.with_kernel([&]<class K>(K) {
+        for_each_row_with(ctx.pairs, KernelGeometry<D, K>{P.x.data(), P.h.data(), inverse_h(P.h, ih_)}, row);
+      });
     }
-    const Row row{ParticleView<D>(P), vol, P.drho.data(), P.L.data(), Wk, Fk, ctx.active.data()};
-    ctx.pairs.with_kernel([&]<class K>(K) {
-      for_each_row_with(ctx.pairs, KernelGeometry<D, K>{P.x.data(), P.h.data(), inverse_h(P.h, ih_)}, row);
-    });
     if constexpr (Volume) volume_scale(ctx);
-    if constexpr (Store) ctx.store->geometry = true;
   }
 
  private:
@@ -87,12 +98,15 @@ class ContinuityPass final : public Pass<D> {
   using Mat = typename Dim<D>::Mat;
 
   // The pair sums by rows (parallel/pair_loop.hpp), i's sums in Acc.
+  // Keep: W and F of each slot are written to Wk, Fk (the store's fallback,
+  // when the neighbour pass did not fill it).
+  template <bool Keep>
   struct Row {
     ParticleView<D> P;
     const Real* vol;
     Real* drho;
     Mat* L;
-    Real* Wk;  // Store: W and F per slot
+    Real* Wk;  // Keep: W and F per slot
     Real* Fk;
     const unsigned char* active;
 
@@ -111,7 +125,7 @@ class ContinuityPass final : public Pass<D> {
       if constexpr (Strength) L[i] = acc.L;
     }
     void pair(Acc& acc, std::size_t k, const Pair<D>& pr) const {
-      if constexpr (Store) { Wk[k] = pr.W; Fk[k] = pr.F; }
+      if constexpr (Keep) { Wk[k] = pr.W; Fk[k] = pr.F; }
       if constexpr (Contact) if (!active[k]) return;
       const int i = pr.i, j = pr.j;
       const Vec g = pr.F * pr.xij;

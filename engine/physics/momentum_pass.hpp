@@ -150,15 +150,16 @@ class MomentumPass final : public Pass<D> {
     auto& sr2 = ctx.stress_weight;
     sr2.resize(n);
     // hydrodynamic: the scalar weights for the pair loop (stress.hpp); the
-    // matrices stay filled for wall friction, which reads them
+    // matrices are filled only for wall friction, which reads them
     if constexpr (!Strength) pw_.resize(n);
+    const bool matrices = Strength || P.fields.friction;
     // the velocity this pass sees, for the work pass's AV on the next step
     const bool keep_v = AV && !P.v_work.empty();
     for_each_particle(n, [&](std::size_t i) {
       P.a[i].setZero();
       P.de_new[i] = 0.0;
       P.de[i] = 0.0;
-      sr2[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
+      if (matrices) sr2[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
       if constexpr (!Strength) pw_[i] = pressure_weight<D, Volume>(P, static_cast<int>(i));
       if constexpr (AV) {
         P.a_av[i].setZero(); P.de_av[i] = 0.0; P.mu_max[i] = 0.0;

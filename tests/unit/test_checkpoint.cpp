@@ -156,6 +156,9 @@ TEST_CASE("checkpoint: storing pair values between pair passes gives bitwise the
       auto recomputed = Simulation::create(scene(b.path, PairStorage::Recompute));
       CHECK_THAT(stored->describe(), Catch::Contains("kept per pair by the momentum pass"));
       CHECK_THAT(recomputed->describe(), Catch::Contains("recomputed on the old pairs"));
+      // with "store" the neighbour pass's pair filter evaluates W and grad W (pair_list.hpp)
+      CHECK_THAT(stored->describe(), Catch::Contains("symmetric pair list, W and grad W kept per pair"));
+      CHECK_THAT(recomputed->describe(), !Catch::Contains("W and grad W kept per pair"));
       if (checkpoints) {
         stored->set_checkpoints(every_step());
         recomputed->set_checkpoints(every_step());
