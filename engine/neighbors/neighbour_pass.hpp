@@ -23,10 +23,13 @@ class NeighbourPass final : public Pass<D> {
   }
   void run(StepContext<D>& ctx) override {
     auto& P = ctx.P;
+    // one body: no pair is between bodies, and the filter need not load two
+    // body indices per candidate to find out (ghosts are far pairs by index)
+    const std::vector<int>* body = ctx.bodies > 1 ? &P.body : nullptr;
     if (fill_store_) {
-      ctx.pairs.template update<Kernel>(P.x, P.h, &P.body, P.owned, false, ctx.store, inverse_h(P.h, ih_));
+      ctx.pairs.template update<Kernel>(P.x, P.h, body, P.owned, false, ctx.store, inverse_h(P.h, ih_));
     } else {
-      ctx.pairs.template update<Kernel>(P.x, P.h, &P.body, P.owned);
+      ctx.pairs.template update<Kernel>(P.x, P.h, body, P.owned);
       if (ctx.store) ctx.store->invalidate();  // new pairs, new positions
     }
   }

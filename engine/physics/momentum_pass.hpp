@@ -250,7 +250,8 @@ class MomentumPass final : public Pass<D> {
       const Vec& f = pf.f;
       acc.a += P.m[j] * f;
       a[j] -= P.m[i] * f;
-      const Real pw = -0.5 * vij.dot(pf.fshared);
+      // the shared part (artificial stress, AV) is zero without them: no dot product with zero
+      const Real pw = (AV || ArtStress) ? -0.5 * vij.dot(pf.fshared) : 0.0;
       acc.de_new += P.m[j] * (pw - vij.dot(pf.fi));
       de_new[j] += P.m[i] * (pw - vij.dot(pf.fj));
       if constexpr (MultiBody) {
