@@ -6,6 +6,14 @@ target_link_libraries(sphlua_engine
   PUBLIC Eigen3::Eigen
   PRIVATE hdf5::hdf5 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(sphlua_engine PUBLIC SPHLUA_VERSION="${PROJECT_VERSION}")
+# The engine never reads errno after a math function; without this GCC keeps
+# a compare and a branch to the library call around every inlined sqrt (one
+# per kernel evaluation in the pair filter). sqrt stays correctly rounded:
+# results are bitwise the same. PUBLIC: the pair loops are header templates
+# instantiated wherever they are used (tests too).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(sphlua_engine PUBLIC -fno-math-errno)
+endif()
 
 # SPHLUA_WITHOUT="viscosity;xsph;...": a build with those effects compiled out
 # (pipeline/compiled_effects.hpp; the order below is its bit order). It exists
