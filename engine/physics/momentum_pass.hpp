@@ -122,6 +122,24 @@ template <int D, bool AV, bool ArtStress, bool Switch, bool Volume, class PV, cl
   return out;
 }
 
+// Without strength, in the mass form, a particle's own pressure work is not a
+// pair sum: -sum_j m_j v_ij . (s_i grad_i W_ij) = -s_i drho_i/dt, with s_i =
+// -P_i/rho_i^2 and drho_i/dt the continuity pass's sum over the same pairs
+// with the same velocity (v^{n+1/2}; positions and contact activity alike).
+// So the momentum pass books it per particle, and the pair loop carries only
+// the parts shared half and half (AV); hydro with AV off has no energy term
+// per pair at all. The work pass (work_pass.hpp) does the same with the old
+// pressure: its pair loop is a continuity sum with the new velocity, and
+// needs no stored forces. Same value as the pair sum, rounded differently.
+// The volume form cannot: its pair weight has rho_j at the momentum pass,
+// its continuity sum had rho_j before the update.
+template <bool Strength, bool Volume>
+inline constexpr bool kOwnWorkFromDensityRate = !Strength && !Volume;
+// Whether the work pass needs the momentum pass's pair forces: not when all
+// of it is own pressure work (artificial stress comes with strength only).
+template <bool AV, bool Strength, bool Volume>
+inline constexpr bool kWorkNeedsPairForces = AV || !kOwnWorkFromDensityRate<Strength, Volume>;
+
 // Store (the leapfrog's "store" policy, neighbors/pair_store.hpp): W and F
 // come from the continuity pass's store, and the pair force f and fi - fj
 // are kept per slot for the next step's work pass.
@@ -135,12 +153,16 @@ class MomentumPass final : public Pass<D> {
   std::string terms() const override {
     std::string t = Strength ? "momentum (pressure + deviatoric stress)" : "momentum (pressure)";
     if (Volume) t += " in the volume form (sigma_i + sigma_j)/(rho_i rho_j)";
-    t += Strength ? ", work of pressure and deviatoric stress" : ", pressure work";
+    t += Strength ? ", work of pressure and deviatoric stress"
+                  : (kOwnWorkFromDensityRate<Strength, Volume> ? ", pressure work (P/rho^2) drho/dt per particle"
+                                                               : ", pressure work");
     if (ArtStress) t += ", artificial stress (R_i + R_j) f_ij^n";
     if (AV) t += Switch ? ", Monaghan AV with per-particle alpha (Morris-Monaghan switch; a_av, de_av kept separately)"
                         : ", Monaghan AV (a_av, de_av kept separately)";
     if (MultiBody) t += ", inter-body force";
-    if (Store) t += "; W, grad W kept by the continuity pass, pair forces kept for the work pass";
+    if (Store)
+      t += kWorkNeedsPairForces<AV, Strength, Volume> ? "; W, grad W kept by the continuity pass, pair forces kept for the work pass"
+                                                      : "; W, grad W kept by the continuity pass";
     return t;
   }
 
@@ -157,10 +179,11 @@ class MomentumPass final : public Pass<D> {
     const bool keep_v = AV && !P.v_work.empty();
     for_each_particle(n, [&](std::size_t i) {
       P.a[i].setZero();
-      P.de_new[i] = 0.0;
       P.de[i] = 0.0;
       if (matrices) sr2[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
       if constexpr (!Strength) pw_[i] = pressure_weight<D, Volume>(P, static_cast<int>(i));
+      if constexpr (kOwnWorkFromDensityRate<Strength, Volume>) P.de_new[i] = -pw_[i] * P.drho[i];
+      else P.de_new[i] = 0.0;
       if constexpr (AV) {
         P.a_av[i].setZero(); P.de_av[i] = 0.0; P.mu_max[i] = 0.0;
         if (keep_v) P.v_work[i] = P.v[i];
@@ -173,10 +196,12 @@ class MomentumPass final : public Pass<D> {
     if constexpr (Store) {
       PairStore<D>& st = *ctx.store;
       ensure_geometry(ctx.pairs, st);
-      st.f.resize(ctx.pairs.slots());
-      st.split.resize(ctx.pairs.slots());
+      if constexpr (kWorkNeedsPairForces<AV, Strength, Volume>) {
+        st.f.resize(ctx.pairs.slots());
+        st.split.resize(ctx.pairs.slots());
+      }
       for_each_row_with(ctx.pairs, StoredGeometry<D>{P.x.data(), st.W.data(), st.F.data()}, row(ctx));
-      st.forces = true;
+      st.forces = kWorkNeedsPairForces<AV, Strength, Volume>;
     } else {
       ctx.pairs.with_kernel([&]<class K>(K) {
         for_each_row_with(ctx.pairs, KernelGeometry<D, K>{P.x.data(), P.h.data(), inverse_h(P.h, ih_)}, row(ctx));
@@ -246,14 +271,24 @@ class MomentumPass final : public Pass<D> {
           mu_max[j] = std::max(mu_max[j], -pf.mu);
         }
       }
-      if constexpr (Store) { fk[k] = pf.f; sk[k] = pf.fi - pf.fj; }
+      if constexpr (Store && kWorkNeedsPairForces<AV, Strength, Volume>) { fk[k] = pf.f; sk[k] = pf.fi - pf.fj; }
       const Vec& f = pf.f;
       acc.a += P.m[j] * f;
       a[j] -= P.m[i] * f;
       // the shared part (artificial stress, AV) is zero without them: no dot product with zero
-      const Real pw = (AV || ArtStress) ? -0.5 * vij.dot(pf.fshared) : 0.0;
-      acc.de_new += P.m[j] * (pw - vij.dot(pf.fi));
-      de_new[j] += P.m[i] * (pw - vij.dot(pf.fj));
+      if constexpr (AV || ArtStress) {
+        const Real pw = -0.5 * vij.dot(pf.fshared);
+        if constexpr (kOwnWorkFromDensityRate<Strength, Volume>) {
+          acc.de_new += P.m[j] * pw;  // the own pressure work is booked per particle (run())
+          de_new[j] += P.m[i] * pw;
+        } else {
+          acc.de_new += P.m[j] * (pw - vij.dot(pf.fi));
+          de_new[j] += P.m[i] * (pw - vij.dot(pf.fj));
+        }
+      } else if constexpr (!kOwnWorkFromDensityRate<Strength, Volume>) {
+        acc.de_new -= P.m[j] * vij.dot(pf.fi);
+        de_new[j] -= P.m[i] * vij.dot(pf.fj);
+      }
       if constexpr (MultiBody) {
         if (P.body[i] != P.body[j]) {
           const Vec fij = P.m[i] * P.m[j] * f;

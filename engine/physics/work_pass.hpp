@@ -22,6 +22,11 @@
 // old pairs with the same half-step velocity at the same stage, so one pair
 // loop does both; its sums are taken in the same pair order, so v_xsph is
 // bitwise what the separate XsphPass gives.
+// Hydro with AV off in the mass form (kWorkNeedsPairForces false,
+// momentum_pass.hpp): the old force on particle i is s_i grad W summed, so
+// its work is -s_i sum_j m_j v_ij . grad_i W_ij: a continuity sum with the
+// new velocity on the old pairs, times the old pressure weight; no forces
+// are stored or recomputed.
 // Reads: v, v_work, m, rho, p, S, c, h, (R, alpha_av, active, store). Writes:
 // de_old, (v_xsph), stress_weight (scratch).
 #pragma once
@@ -52,6 +57,8 @@ class WorkPass final : public Pass<D> {
     std::string t = std::string(Strength ? "stress" : "pressure") + (AV ? " and AV" : "") +
                     (Store ? " work of the old forces (kept per pair by the momentum pass) on v^{n+1/2}"
                            : " work of the old forces (recomputed on the old pairs) on v^{n+1/2}");
+    if (!kWorkNeedsPairForces<AV, Strength, Volume>)
+      t = "pressure work on v^{n+1/2}: old P/rho^2 times sum m_j v_ij . grad W on the old pairs (no pair forces)";
     if (Xsph) t += "; XSPH velocity smoothing, eps = " + std::to_string(eps_) + " (fused: same pairs and velocity)";
     return t;
   }
@@ -60,8 +67,9 @@ class WorkPass final : public Pass<D> {
     const std::size_t n = P.size();
     // the stress weights only for recomputing forces (the scalar ones without
     // strength, as the momentum pass takes them: stress.hpp)
+    constexpr bool forces = kWorkNeedsPairForces<AV, Strength, Volume>;
     bool recompute = true;
-    if constexpr (Store) recompute = !ctx.store->forces;
+    if constexpr (Store && forces) recompute = !ctx.store->forces;
     auto& sr2 = ctx.stress_weight;
     if (recompute) {
       if constexpr (Strength) sr2.resize(n);
@@ -75,7 +83,19 @@ class WorkPass final : public Pass<D> {
         else pw_[i] = pressure_weight<D, Volume>(P, static_cast<int>(i));
       }
     });
-    if constexpr (Store) {
+    if constexpr (!forces) {
+      // hydro: the continuity sum of the new velocity, then the old weights
+      if constexpr (Store) {
+        PairStore<D>& st = *ctx.store;
+        ensure_geometry(ctx.pairs, st);
+        for_each_row_with(ctx.pairs, StoredGeometry<D>{P.x.data(), st.W.data(), st.F.data()}, row<false>(ctx));
+      } else {
+        ctx.pairs.with_kernel([&]<class K>(K) {
+          for_each_row_with(ctx.pairs, KernelGeometry<D, K>{P.x.data(), P.h.data(), inverse_h(P.h, ih_)}, row<false>(ctx));
+        });
+      }
+      for_each_particle(n, [&](std::size_t i) { P.de_old[i] *= -pw_[i]; });
+    } else if constexpr (Store) {
       PairStore<D>& st = *ctx.store;
       ensure_geometry(ctx.pairs, st);
       if (!st.forces) refill_forces(ctx, st);
@@ -128,7 +148,14 @@ class WorkPass final : public Pass<D> {
     }
     void pair(Acc& acc, std::size_t k, const Pair<D>& pr) const {
       if constexpr (Contact) if (!active[k]) return;
-      if constexpr (Stored) {
+      if constexpr (!kWorkNeedsPairForces<AV, Strength, Volume>) {
+        // de_old holds sum_j m_j v_ij . grad_i W_ij until run() weighs it
+        const int i = pr.i, j = pr.j;
+        const Real vdw = (P.v[i] - P.v[j]).dot(pr.F * pr.xij);
+        acc.de_old += P.m[j] * vdw;
+        de_old[j] += P.m[i] * vdw;
+        if constexpr (Xsph) xsph(acc, pr);
+      } else if constexpr (Stored) {
         book(acc, pr, fk[k], sk[k]);
       } else {
         const Vec g = pr.F * pr.xij;
@@ -143,11 +170,13 @@ class WorkPass final : public Pass<D> {
       const Real d = -0.5 * vij.dot(split);
       acc.de_old += P.m[j] * (w + d);
       de_old[j] += P.m[i] * (w - d);
-      if constexpr (Xsph) {
-        const Vec x = (eps * pr.W / (0.5 * (P.rho[i] + P.rho[j]))) * (P.v[j] - P.v[i]);
-        acc.v_xsph += P.m[j] * x;
-        v_xsph[j] -= P.m[i] * x;
-      }
+      if constexpr (Xsph) xsph(acc, pr);
+    }
+    [[gnu::always_inline]] inline void xsph(Acc& acc, const Pair<D>& pr) const {
+      const int i = pr.i, j = pr.j;
+      const Vec x = (eps * pr.W / (0.5 * (P.rho[i] + P.rho[j]))) * (P.v[j] - P.v[i]);
+      acc.v_xsph += P.m[j] * x;
+      v_xsph[j] -= P.m[i] * x;
     }
   };
 

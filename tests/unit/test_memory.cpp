@@ -61,3 +61,41 @@ TEST_CASE("memory: the engine keeps no copy of the scene's particle positions an
   CHECK(per_particle > 170);  // the fields are there
   CHECK(per_particle < 220);  // and the scene's copy is not
 }
+
+// The leapfrog's "store" policy (2-D) keeps per pair slot W and F (16 B) and,
+// when the work pass needs the old pair forces, f and f_i - f_j (32 B more).
+// A hydrodynamic scene with AV off books its pressure work per particle
+// (physics/momentum_pass.hpp) and must not allocate the 32 B: with about
+// 14 slots per particle (skin 0.2) that is some 450 B per particle, against
+// the 48 B per particle of the AV's own fields (a_av, de_av, mu_max, v_work).
+TEST_CASE("memory: a hydrodynamic 2-D scene without AV keeps no pair forces", "[memory]") {
+  if (!SPHLUA_OWN_MALLOC) { WARN("sanitizer allocator: glibc's heap count does not apply"); return; }
+  auto heap_after_steps = [](bool av, double& n) {
+    SceneSpec s;
+    s.dim = 2;
+    s.hdx = 1.3;
+    s.max_steps = 2;
+    s.viscosity.enabled = av;
+    MaterialSpec m = sphlua::test::steel();
+    m.strength.kind = StrengthKind::None;
+    s.materials.push_back(m);
+    BodySpec b;
+    b.name = "block";
+    b.dx = 1e-3;
+    b.x = lattice_fill(*make_rectangle({0, 0, 0}, {200e-3, 100e-3, 0}), 2, b.dx);
+    b.v.assign(b.x.size(), Vec3{10.0, 0, 0});
+    n = static_cast<double>(b.x.size());
+    s.bodies.push_back(std::move(b));
+    const double before = static_cast<double>(heap_in_use());
+    auto sim = Simulation::create(std::move(s));
+    sim->advance(2);
+    return (static_cast<double>(heap_in_use()) - before) / n;
+  };
+  double n = 0;
+  const double hydro = heap_after_steps(false, n);
+  const double with_av = heap_after_steps(true, n);
+  INFO(n << " particles; heap per particle after two steps: AV off " << hydro << " B, AV on " << with_av << " B");
+  REQUIRE(n > 15000);
+  CHECK(with_av - hydro > 300);  // the pair forces, 32 B per slot, with AV only
+  CHECK(hydro < 800);
+}

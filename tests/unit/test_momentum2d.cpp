@@ -309,16 +309,16 @@ TEST_CASE("2-D discs: with the Shaw-Reid correction, momentum changes exactly by
   CHECK(r.ref.a_av_smooth < 1e-9);
 }
 
-TEST_CASE("2-D discs (elastic, AV off): total energy drift < 1e-3 and shrinking with dt", "[momentum2d][conservation][energy]") {
-  // With AV off and no correction nothing dissipates: sum m (e + v^2/2) must
-  // be conserved up to the leapfrog's time-integration error (formulation.md
-  // 3), which is second order: halving dt over the same simulated time must
-  // shrink the drift (about 4x; < 0.35 as in the rods test). The hydrodynamic
-  // version of this scene (strength None) does this: 2.1e-4, 5.3e-5, 1.3e-5
-  // at cfl 0.3, 0.15, 0.075.
+namespace {
+
+// With AV off and no correction nothing dissipates: sum m (e + v^2/2) must
+// be conserved up to the leapfrog's time-integration error (formulation.md
+// 3), which is second order: halving dt over the same simulated time must
+// shrink the drift (about 4x; < 0.35 as in the rods test).
+void check_energy_drift(StrengthKind strength) {
   DiscsOptions o;
   o.av = false;
-  o.strength = StrengthKind::Elastic;
+  o.strength = strength;
   const auto r = run_discs(o);
   INFO(r.steps << " steps: max relative energy drift " << r.max_energy_drift << ", max |p - p0| / (M v0) "
        << r.max_dp / (r.m_total * kV) << ", min sigma_xx " << r.min_sigma_xx);
@@ -337,6 +337,23 @@ TEST_CASE("2-D discs (elastic, AV off): total energy drift < 1e-3 and shrinking 
        << " steps), " << r2.max_energy_drift << " at cfl 0.15 (" << r2.steps << " steps), ratio "
        << r2.max_energy_drift / r1.max_energy_drift);
   CHECK(r2.max_energy_drift / r1.max_energy_drift < 0.35);
+}
+
+}  // namespace
+
+TEST_CASE("2-D discs (elastic, AV off): total energy drift < 1e-3 and shrinking with dt", "[momentum2d][conservation][energy]") {
+  check_energy_drift(StrengthKind::Elastic);
+}
+
+// Without strength the momentum and work passes book each particle's own
+// pressure work as (P/rho^2) drho/dt, per particle, not per pair
+// (momentum_pass.hpp): a wrong weight (the new pressure in the work pass, a
+// sign) breaks the pairing with the kick and the drift grows to O(1) or
+// stops shrinking with dt. Measured: 2.4e-4 in the 200 steps; 2.0e-4 and
+// 5.0e-5 (ratio 0.24) at cfl 0.3 and 0.15.
+TEST_CASE("2-D discs (hydrodynamic, AV off): total energy drift < 1e-3 and shrinking with dt",
+          "[momentum2d][conservation][energy]") {
+  check_energy_drift(StrengthKind::None);
 }
 
 namespace {
