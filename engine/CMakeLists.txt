@@ -14,6 +14,13 @@ target_compile_definitions(sphlua_engine PUBLIC SPHLUA_VERSION="${PROJECT_VERSIO
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sphlua_engine PUBLIC -fno-math-errno)
 endif()
+# The batched kernel (kernels/kernel_batch.cpp) selects between the two
+# pieces of the cubic spline; GCC speculates the piece not taken (vectorises
+# the loop) only when floating-point operations may not trap. The engine
+# installs no trap handlers, and the values are the same.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(kernels/kernel_batch.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+endif()
 
 # SPHLUA_WITHOUT="viscosity;xsph;...": a build with those effects compiled out
 # (pipeline/compiled_effects.hpp; the order below is its bit order). It exists

@@ -59,6 +59,26 @@ struct CubicSpline {
       F = nrm * ih * (-0.75 * t * t) / r;
     }
   }
+  // W_F_r2 without branches, for batches of pairs (kernel_batch.hpp): both
+  // pieces are computed and one is selected, each by the same operations as
+  // in W_F_r2, so the result is bitwise W_F_r2's. The piece not taken may
+  // divide by zero or take 2 - q < 0; its value is discarded.
+  static void W_F_r2_select(Real r2, Real ih, Real& W, Real& F) {
+    const bool inside = r2 * (ih * ih) < 4.0;
+    const Real r = std::sqrt(r2);
+    const Real q = r * ih;
+    Real ihd = ih;
+    for (int k = 1; k < D; ++k) ihd *= ih;
+    const Real nrm = sigma() * ihd;
+    const Real w_in = nrm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const Real f_in = r2 > 0 ? nrm * (ih * ih) * (-3.0 + 2.25 * q) : 0.0;
+    const Real t = 2.0 - q;
+    const Real w_out = nrm * (0.25 * t * t * t);
+    const Real f_out = nrm * ih * (-0.75 * t * t) / r;
+    const bool in1 = inside && q < 1.0, in2 = inside && !(q < 1.0) && q < 2.0;
+    W = in1 ? w_in : (in2 ? w_out : 0.0);
+    F = in1 ? f_in : (in2 ? f_out : 0.0);
+  }
   // The same from r and h (tests, tools).
   static void W_F(Real r, Real h, Real& W, Real& F) { W_F_r2(r * r, 1.0 / h, W, F); }
   // dW/dr

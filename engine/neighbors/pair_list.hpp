@@ -43,6 +43,7 @@
 
 #include "core/types.hpp"
 #include "kernels/cubic_spline.hpp"
+#include "kernels/kernel_batch.hpp"
 #include "kernels/wendland_c2.hpp"
 #include "neighbors/cell_grid.hpp"
 #include "neighbors/pair_store.hpp"
@@ -190,11 +191,15 @@ class PairList {
   // `body` (may be null: one body) keeps pairs between bodies far, so that
   // per-body sums in the pair loops stay serial.
   // With `store` (the "store" policy, neighbors/pair_store.hpp) the same
-  // loop also evaluates the kernel of each pair it lists into the store's
-  // W and F (ih: 1/h per particle, inverse_h()): the filter has x_ij, r^2
-  // and h_j in hand already, which the first pair pass would load and
-  // compute again. The arithmetic is KernelGeometry's (parallel/pair_loop.hpp),
-  // so W and F are bitwise what that pass computed.
+  // loop also keeps r^2 and 1/h_ij of each pair it lists, where the filter
+  // has them in hand (ih: 1/h per particle, inverse_h()), and the kernel of
+  // the whole chunk follows in one vectorised loop (kernels/kernel_batch.hpp)
+  // into the store's W and F: the first pair pass would have loaded and
+  // computed all that again. The arithmetic is KernelGeometry's
+  // (parallel/pair_loop.hpp), so W and F are bitwise what that pass computed.
+  // (A branch-free filter, each candidate written at both open ends, was
+  // measured slower: 0.29 -> 0.36 s of neighbour search per 100 steps on the
+  // effects deck at dx 0.1 mm.)
   template <class Kernel>
   void update(const std::vector<Vec>& x, const std::vector<Real>& h, const std::vector<int>* body, std::size_t owned,
               bool force = false, PairStore<D>* store = nullptr, const Real* ih = nullptr) {
@@ -321,7 +326,10 @@ class PairList {
           const bool near = static_cast<std::size_t>(j) < near_end && (!body || (*body)[i] == (*body)[j]);
           const int slot = near ? front++ : --back;
           pj[slot] = j;
-          if constexpr (Geometry) Kernel::W_F_r2(r2, hi == hj ? ih[i] : 1.0 / (0.5 * (hi + hj)), W[slot], F[slot]);
+          if constexpr (Geometry) {  // the kernel's arguments; W_F_r2_batch below evaluates it
+            W[slot] = r2;
+            F[slot] = hi == hj ? ih[i] : 1.0 / (0.5 * (hi + hj));
+          }
         }
         s.near_end = front;
         s.far_begin = back;
@@ -333,6 +341,9 @@ class PairList {
         total += static_cast<std::size_t>(front - s.begin + s.end - back);
         far += static_cast<std::size_t>(s.end - back);
       }
+      // the whole chunk, the slots between a particle's near and far pairs
+      // too (they hold stale values; no pass reads them)
+      if constexpr (Geometry) W_F_r2_batch<Kernel>(W, F, cj_[c].size());
     }
     total_ = total;
     far_ = far;

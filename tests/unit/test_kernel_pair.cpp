@@ -7,8 +7,11 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "kernels/cubic_spline.hpp"
+#include "kernels/kernel_batch.hpp"
 #include "kernels/wendland_c2.hpp"
 
 using namespace sphlua;
@@ -68,4 +71,50 @@ TEMPLATE_TEST_CASE_SIG("kernel: W_F_r2 equals W and dWdr/r to round-off, zero be
     check_kernel<CubicSpline<D>>(h);
     check_kernel<WendlandC2<D>>(h);
   }
+}
+
+// The batched evaluation of the pair filter (kernels/kernel_batch.hpp: a
+// branch-free, vectorised cubic spline; the plain loop for Wendland) must be
+// bitwise W_F_r2, element by element: over the support, both sides of q = 1
+// and q = 2, r = 0, beyond the support, and a second smoothing length (pairs
+// of unequal h take 1/h_ij from the pair). Batches of odd lengths exercise
+// the vector loop's scalar remainder.
+namespace {
+
+template <class K>
+void check_batch() {
+  std::vector<double> r2, ih;
+  for (double h : {1.3e-4, 2.7e-3}) {
+    for (int k = 0; k <= 4001; ++k) {
+      const double q = 2.4 * k / 4001.0;
+      r2.push_back((q * h) * (q * h));
+      ih.push_back(1.0 / h);
+    }
+    for (double q : {0.0, 1e-9, 0.999999999999, 1.0, 1.000000000001, 1.999999999999, 2.0, 2.000000000001}) {
+      r2.push_back((q * h) * (q * h));
+      ih.push_back(1.0 / h);
+    }
+  }
+  for (std::size_t n : {r2.size(), std::size_t{1}, std::size_t{3}, std::size_t{7}}) {
+    std::vector<double> W(r2.begin(), r2.begin() + static_cast<long>(n)), F(ih.begin(), ih.begin() + static_cast<long>(n));
+    W_F_r2_batch<K>(W.data(), F.data(), n);
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      double Wk, Fk;
+      K::W_F_r2(r2[k], ih[k], Wk, Fk);
+      if (std::memcmp(&Wk, &W[k], sizeof(double)) != 0 || std::memcmp(&Fk, &F[k], sizeof(double)) != 0) ++differ;
+    }
+    INFO(K::name << ", batch of " << n);
+    CHECK(differ == 0);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("kernel batch: the pair filter's vectorised kernel is bitwise W_F_r2", "[kernel]") {
+  check_batch<CubicSpline<1>>();
+  check_batch<CubicSpline<2>>();
+  check_batch<CubicSpline<3>>();
+  check_batch<WendlandC2<2>>();
+  check_batch<WendlandC2<3>>();
 }
