@@ -10,10 +10,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 #include "neighbors/pair_list.hpp"
 #include "neighbors/pair_store.hpp"
+#include "kernels/kernel_batch.hpp"
 
 namespace sphlua {
 
@@ -94,6 +96,7 @@ struct StoredGeometry {
 // division only where the pair needs them).
 template <int D, class K>
 struct KernelGeometry {
+  using Kernel = K;
   const typename Dim<D>::Vec* x;
   const Real* h;
   const Real* ih;
@@ -115,14 +118,58 @@ inline const Real* inverse_h(const std::vector<Real>& h, std::vector<Real>& ih) 
   return ih.data();
 }
 
+template <class G>
+struct IsKernelGeometry : std::false_type {};
+template <int D, class K>
+struct IsKernelGeometry<KernelGeometry<D, K>> : std::true_type {};
+
+// With the kernel's geometry, each row's kernel is evaluated first, for all
+// its near pairs at once (kernels/kernel_batch.hpp: vectorised, bitwise
+// W_F_r2), into a buffer of the thread that the pair loop then reads: the
+// square roots and divisions of a row overlap instead of each waiting in
+// the pair body for the loads before it. x_ij is taken twice, the same
+// subtraction, so the pairs are bitwise KernelGeometry's.
 template <int D, class G, class R>
 [[gnu::flatten]] void near_rows(const PairList<D>& pl, std::size_t i0, std::size_t i1, const G& geom0, const R& row0) {
   const G geom = geom0;
   const R row = row0;
-  for (std::size_t i = i0; i < i1; ++i) {
-    auto acc = row.begin(i);
-    pl.visit_near_with(i, geom, [&](std::size_t k, const Pair<D>& pr) { row.pair(acc, k, pr); });
-    row.end(i, acc);
+  if constexpr (IsKernelGeometry<G>::value) {
+    using K = typename G::Kernel;
+    static thread_local std::vector<Real> wbuf, fbuf;  // grown once per thread, never per step
+    for (std::size_t i = i0; i < i1; ++i) {
+      std::size_t n = 0;
+      pl.visit_near_with(
+          i,
+          [&](std::size_t, int a, int b) {
+            if (n == wbuf.size()) { wbuf.resize(2 * n + 64); fbuf.resize(2 * n + 64); }
+            const Real ha = geom.h[a], hb = geom.h[b];
+            wbuf[n] = (geom.x[a] - geom.x[b]).squaredNorm();
+            fbuf[n] = ha == hb ? geom.ih[a] : 1.0 / (0.5 * (ha + hb));
+            ++n;
+            return 0;
+          },
+          [](std::size_t, int) {});
+      W_F_r2_batch<K>(wbuf.data(), fbuf.data(), n);
+      const Real* W = wbuf.data();
+      const Real* F = fbuf.data();
+      std::size_t c = 0;
+      auto acc = row.begin(i);
+      pl.visit_near_with(
+          i,
+          [&](std::size_t, int a, int b) {
+            const Pair<D> pr{a, b, W[c], F[c], geom.x[a] - geom.x[b]};
+            ++c;
+            return pr;
+          },
+          [&](std::size_t k, const Pair<D>& pr) { row.pair(acc, k, pr); });
+      row.end(i, acc);
+    }
+  } else {
+    for (std::size_t i = i0; i < i1; ++i) {
+      auto acc = row.begin(i);
+      pl.visit_near_with(i, geom, [&](std::size_t k, const Pair<D>& pr) { row.pair(acc, k, pr); });
+      row.end(i, acc);
+    }
   }
 }
 
