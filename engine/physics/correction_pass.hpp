@@ -17,7 +17,7 @@
 // it damps particle-scale noise, while the resolved part that drains kinetic
 // energy from the physical response is given back.
 // Needs a_av of every neighbour, hence its own pass after pair pass 2.
-// Reads: m, rho, h, v, a_av, de_av, (active). Writes: a, de or de_new,
+// Reads: m, rho, h, x, v, a_av, de_av, (active, store: W). Writes: a, de or de_new,
 // a_av_smooth, de_av_smooth.
 #pragma once
 #include <vector>
@@ -46,18 +46,13 @@ class ShawReidCorrectionPass final : public Pass<D> {
   void run(StepContext<D>& ctx) override {
     auto& P = ctx.P;
     const std::size_t n = P.size();
-    auto active = [&](std::size_t k) {
-      if constexpr (Contact) return ctx.active[k] != 0;
-      else { (void)k; return true; }
-    };
+    // m/rho per particle, once: the division the pair terms took twice per pair
+    vol_.resize(n);
+    for_each_particle(n, [&](std::size_t i) { vol_[i] = P.m[i] / P.rho[i]; });
     if constexpr (V != CorrectionVariant::Paper) {
       shepard_.resize(n);
       for_each_particle(n, [&](std::size_t i) { shepard_[i] = P.m[i] / P.rho[i] * Kernel::W(0.0, P.h[i]); });
-      for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
-        if (!active(k)) return;
-        shepard_[pr.i] += P.m[pr.j] / P.rho[pr.j] * pr.W;
-        shepard_[pr.j] += P.m[pr.i] / P.rho[pr.i] * pr.W;
-      });
+      rows(ctx, ShepardRow{vol_.data(), shepard_.data(), ctx.active.data()});
     }
     // source_j: what particle j spreads; smoothing weight of j at i: V_j W_ij
     // (paper, Shepard) or m_j V_i W_ij / (m_i s_j) (conservative).
@@ -68,20 +63,8 @@ class ShawReidCorrectionPass final : public Pass<D> {
       P.a_av_smooth[i] = f * P.a_av[i];
       P.de_av_smooth[i] = f * P.de_av[i];
     });
-    for_each_pair(ctx.pairs, [&](std::size_t k, const Pair<D>& pr) {
-      if (!active(k)) return;
-      const int i = pr.i, j = pr.j;
-      Real wj = P.m[j] / P.rho[j] * pr.W, wi = P.m[i] / P.rho[i] * pr.W;  // weight of j at i, of i at j
-      if constexpr (V == CorrectionVariant::Conservative) {
-        const Real vi = wi, vj = wj;
-        wj = P.m[j] * vi / (P.m[i] * shepard_[j]);
-        wi = P.m[i] * vj / (P.m[j] * shepard_[i]);
-      }
-      P.a_av_smooth[i] += wj * P.a_av[j];
-      P.a_av_smooth[j] += wi * P.a_av[i];
-      P.de_av_smooth[i] += wj * P.de_av[j];
-      P.de_av_smooth[j] += wi * P.de_av[i];
-    });
+    rows(ctx, SmoothRow{vol_.data(), P.m.data(), shepard_.data(), P.a_av.data(), P.de_av.data(),
+                        P.a_av_smooth.data(), P.de_av_smooth.data(), ctx.active.data()});
     for_each_particle(n, [&](std::size_t i) {
       if constexpr (V == CorrectionVariant::Shepard) {
         P.a_av_smooth[i] /= shepard_[i];
@@ -94,8 +77,69 @@ class ShawReidCorrectionPass final : public Pass<D> {
   }
 
  private:
+  using Vec = typename Dim<D>::Vec;
+
+  // The kernel sums by rows (parallel/pair_loop.hpp), i's sums in Acc; W
+  // from the store where the neighbour pass filled it (the leapfrog in 1-D
+  // and 2-D), else from the kernel. Both are bitwise the kernel's W, so
+  // either way the sums are the per-pair loop's.
+  template <class R>
+  void rows(StepContext<D>& ctx, const R& row) {
+    const auto& P = ctx.P;
+    if (ctx.store && ctx.store->geometry)
+      for_each_row_with(ctx.pairs, StoredGeometry<D>{P.x.data(), ctx.store->W.data(), ctx.store->F.data()}, row);
+    else
+      for_each_row_with(ctx.pairs, KernelGeometry<D, Kernel>{P.x.data(), P.h.data(), inverse_h(P.h, ih_)}, row);
+  }
+
+  // s_i = sum_j V_j W_ij (the self term is in s already).
+  struct ShepardRow {
+    const Real* vol;
+    Real* s;
+    const unsigned char* active;
+    Real begin(std::size_t i) const { return s[i]; }
+    void end(std::size_t i, Real acc) const { s[i] = acc; }
+    void pair(Real& acc, std::size_t k, const Pair<D>& pr) const {
+      if constexpr (Contact) if (!active[k]) return;
+      acc += vol[pr.j] * pr.W;
+      s[pr.j] += vol[pr.i] * pr.W;
+    }
+  };
+  // <a_av>_i and <de_av>_i, without the self terms (in the sums already).
+  struct SmoothRow {
+    const Real* vol;
+    const Real* m;
+    const Real* shepard;
+    const Vec* a_av;
+    const Real* de_av;
+    Vec* a_s;
+    Real* de_s;
+    const unsigned char* active;
+    struct Acc {
+      Vec a;
+      Real de;
+    };
+    Acc begin(std::size_t i) const { return {a_s[i], de_s[i]}; }
+    void end(std::size_t i, const Acc& acc) const { a_s[i] = acc.a; de_s[i] = acc.de; }
+    void pair(Acc& acc, std::size_t k, const Pair<D>& pr) const {
+      if constexpr (Contact) if (!active[k]) return;
+      const int i = pr.i, j = pr.j;
+      Real wj = vol[j] * pr.W, wi = vol[i] * pr.W;  // weight of j at i, of i at j
+      if constexpr (V == CorrectionVariant::Conservative) {
+        const Real vi = wi, vj = wj;
+        wj = m[j] * vi / (m[i] * shepard[j]);
+        wi = m[i] * vj / (m[j] * shepard[i]);
+      }
+      acc.a += wj * a_av[j];
+      a_s[j] += wi * a_av[i];
+      acc.de += wj * de_av[j];
+      de_s[j] += wi * de_av[i];
+    }
+  };
+
   Real lambda_;
   std::vector<Real> shepard_;
+  std::vector<Real> vol_, ih_;  // m/rho, 1/h per particle (scratch)
 };
 
 // The conservative variant's energy term on the old correction, paired with
