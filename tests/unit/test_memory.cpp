@@ -17,6 +17,24 @@ std::size_t heap_in_use() {
   return m.uordblks + m.hblkhd;
 }
 
+// A hydrodynamic steel block (hdx 1.3, 1 mm spacing) moving at 10 m/s.
+SceneSpec hydro_block(int dim, const ShapePtr& shape, long max_steps) {
+  SceneSpec s;
+  s.dim = dim;
+  s.hdx = 1.3;
+  s.max_steps = max_steps;
+  MaterialSpec m = sphlua::test::steel();
+  m.strength.kind = StrengthKind::None;
+  s.materials.push_back(m);
+  BodySpec b;
+  b.name = "block";
+  b.dx = 1e-3;
+  b.x = lattice_fill(*shape, dim, b.dx);
+  b.v.assign(b.x.size(), Vec3{10.0, 0, 0});
+  s.bodies.push_back(std::move(b));
+  return s;
+}
+
 }  // namespace
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -39,21 +57,9 @@ std::size_t heap_in_use() {
 // scene's 48 B: 196 B per particle (measured); keeping them gives 244.
 TEST_CASE("memory: the engine keeps no copy of the scene's particle positions and velocities", "[memory]") {
   if (!SPHLUA_OWN_MALLOC) { WARN("sanitizer allocator: glibc's heap count does not apply"); return; }
-  SceneSpec s;
-  s.dim = 3;
-  s.hdx = 1.3;
-  s.max_steps = 1;
-  MaterialSpec m = sphlua::test::steel();
-  m.strength.kind = StrengthKind::None;
-  s.materials.push_back(m);
-  BodySpec b;
-  b.name = "block";
-  b.dx = 1e-3;
-  b.x = lattice_fill(*make_box({0, 0, 0}, {40e-3, 40e-3, 20e-3}), 3, b.dx);
-  b.v.assign(b.x.size(), Vec3{10.0, 0, 0});
-  const double n = static_cast<double>(b.x.size());
+  SceneSpec s = hydro_block(3, make_box({0, 0, 0}, {40e-3, 40e-3, 20e-3}), 1);
+  const double n = static_cast<double>(s.bodies[0].x.size());
   REQUIRE(n > 30000);
-  s.bodies.push_back(std::move(b));
   const double before = static_cast<double>(heap_in_use());
   auto sim = Simulation::create(std::move(s));
   const double per_particle = (static_cast<double>(heap_in_use()) - before) / n;
@@ -71,21 +77,9 @@ TEST_CASE("memory: the engine keeps no copy of the scene's particle positions an
 TEST_CASE("memory: a hydrodynamic 2-D scene without AV keeps no pair forces", "[memory]") {
   if (!SPHLUA_OWN_MALLOC) { WARN("sanitizer allocator: glibc's heap count does not apply"); return; }
   auto heap_after_steps = [](bool av, double& n) {
-    SceneSpec s;
-    s.dim = 2;
-    s.hdx = 1.3;
-    s.max_steps = 2;
+    SceneSpec s = hydro_block(2, make_rectangle({0, 0, 0}, {200e-3, 100e-3, 0}), 2);
     s.viscosity.enabled = av;
-    MaterialSpec m = sphlua::test::steel();
-    m.strength.kind = StrengthKind::None;
-    s.materials.push_back(m);
-    BodySpec b;
-    b.name = "block";
-    b.dx = 1e-3;
-    b.x = lattice_fill(*make_rectangle({0, 0, 0}, {200e-3, 100e-3, 0}), 2, b.dx);
-    b.v.assign(b.x.size(), Vec3{10.0, 0, 0});
-    n = static_cast<double>(b.x.size());
-    s.bodies.push_back(std::move(b));
+    n = static_cast<double>(s.bodies[0].x.size());
     const double before = static_cast<double>(heap_in_use());
     auto sim = Simulation::create(std::move(s));
     sim->advance(2);
