@@ -15,6 +15,8 @@ add_library(sphlua_lua STATIC
   hooks.cpp
   lua_values.cpp
   materials.cpp
+  model_list.cpp
+  model_params.cpp
   options.cpp
   params.cpp
   sandbox.cpp

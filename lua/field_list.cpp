@@ -1,5 +1,5 @@
 // Markdown, so that docs/fields.md is this output under a heading
-// (tools/fields_doc writes it; a test checks the two agree).
+// (tools/reference_docs writes it; a test checks the two agree).
 #include "field_list.hpp"
 
 #include <string>

@@ -23,6 +23,7 @@
 #include "parallel/threads.hpp"
 #include "deck_runner.hpp"
 #include "field_list.hpp"
+#include "model_list.hpp"
 #include "sandbox_options.hpp"
 #include "summary.hpp"
 
@@ -151,6 +152,13 @@ int main(int argc, char** argv) {
         throw CLI::Success();
       },
       "print every per-particle field and derived quantity (name, units, meaning, the effect that allocates it) and exit");
+  app.add_flag_callback(
+      "--list-models",
+      [] {
+        sphlua::lua::print_model_list(std::cout);
+        throw CLI::Success();
+      },
+      "print the equations of state, strength models and optional passes with their parameters (range, default, units) and exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,121 +1,76 @@
 // sph.material{ name, rho0, eos = {...}, strength = {...} } -> material handle.
-#include <initializer_list>
-#include <limits>
+// The kinds and their parameters are the engine's registered models
+// (models/registry.hpp): this file knows none of them by name.
+#include <map>
+#include <set>
 
 #include "bindings.hpp"
 #include "boundary.hpp"
 #include "context.hpp"
 #include "convert.hpp"
 #include "handles.hpp"
+#include "model_params.hpp"
+#include "models/registry.hpp"
 #include "options.hpp"
 
 namespace sphlua::lua {
 
 namespace {
 
-// Which kinds a key belongs to, so that a key of another kind gets a precise
-// message ("applies to kind 'tait' only") instead of a did-you-mean among this
-// kind's keys.
-struct KeyOwner {
-  const char* key;
-  std::initializer_list<const char*> kinds;
-};
-
-void refuse_foreign_keys(const OptionReader& opt, std::initializer_list<KeyOwner> owners, const std::string& kind) {
-  for (const KeyOwner& o : owners) {
-    if (!opt.given(o.key)) continue;
-    bool mine = false;
-    std::string kinds;
-    for (const char* k : o.kinds) {
-      mine = mine || kind == k;
-      kinds += (kinds.empty() ? "'" : ", '") + std::string(k) + "'";
-    }
-    if (!mine)
-      opt.fail(o.key, "applies to kind" + std::string(o.kinds.size() > 1 ? "s " : " ") + kinds + " only, this one is '" +
-                          kind + "'");
+// A key another kind of the family takes gets a precise message ("applies
+// to kind 'tait' only") instead of a did-you-mean among this kind's keys.
+template <class Model>
+void refuse_foreign_keys(const OptionReader& opt, const std::vector<Model>& models, const Model& mine) {
+  std::set<std::string> own;
+  for (const auto& p : mine.params) own.insert(p.key);
+  std::map<std::string, std::vector<std::string>> owners;
+  for (const auto& m : models)
+    for (const auto& p : m.params) owners[p.key].push_back(m.kind);
+  for (const auto& [key, kinds] : owners) {
+    if (own.count(key) || !opt.given(key.c_str())) continue;
+    std::string list;
+    for (const auto& k : kinds) list += (list.empty() ? "'" : ", '") + k + "'";
+    opt.fail(key.c_str(), "applies to kind" + std::string(kinds.size() > 1 ? "s " : " ") + list + " only, this one is '" +
+                              mine.kind + "'");
   }
 }
 
-EosSpec read_eos(OptionReader& eos) {
-  EosSpec spec;
-  const auto kind = eos.choice<EosKind>("kind", {{"linear", EosKind::Linear},
-                                                 {"mie-grueneisen", EosKind::MieGruneisen},
-                                                 {"tait", EosKind::Tait},
-                                                 {"ideal-gas", EosKind::IdealGas}});
-  if (!kind) throw OptionError("missing required " + eos.name("kind") + " ('linear', 'mie-grueneisen', 'tait' or 'ideal-gas')");
-  spec.kind = *kind;
-  refuse_foreign_keys(eos,
-                      {{"K", {"linear"}},
-                       {"C", {"mie-grueneisen"}},
-                       {"S", {"mie-grueneisen"}},
-                       {"Gamma", {"mie-grueneisen"}},
-                       {"tension", {"mie-grueneisen"}},
-                       {"c0", {"tait"}},
-                       {"gamma", {"tait", "ideal-gas"}}},
-                      *eos.string("kind"));
-  switch (spec.kind) {
-    case EosKind::Linear: spec.K = eos.required_number("K", Range::positive()); break;
-    case EosKind::MieGruneisen:
-      spec.C = eos.required_number("C", Range::positive());
-      spec.S = eos.required_number("S", Range::non_negative());
-      spec.Gamma = eos.required_number("Gamma", Range::non_negative());
-      spec.tension = eos.choice<MgTension>("tension", {{"linear", MgTension::Linear}, {"cubic", MgTension::Cubic}})
-                         .value_or(MgTension::Linear);
-      break;
-    case EosKind::Tait:
-      spec.c0 = eos.required_number("c0", Range::positive());
-      spec.gamma = eos.required_number("gamma", Range::at_least(1));
-      break;
-    case EosKind::IdealGas:
-      spec.gamma = eos.required_number("gamma", Range{1.0, std::numeric_limits<double>::infinity(), true, false});
-      break;
+template <class Model>
+const Model& read_kind(OptionReader& t, const std::vector<Model>& models, const char* family) {
+  std::vector<std::string> kinds;
+  for (const auto& m : models) kinds.emplace_back(m.kind);
+  const auto kind = t.one_of("kind", kinds);
+  if (!kind) {
+    std::string list;
+    for (const auto& k : kinds) list += (list.empty() ? "'" : ", '") + k + "'";
+    throw OptionError("missing required " + t.name("kind") + " (" + family + ": " + list + ")");
   }
+  for (const auto& m : models)
+    if (*kind == m.kind) return m;
+  throw OptionError("unknown " + t.name("kind"));
+}
+
+EosSpec read_eos(OptionReader& eos, const std::string& material) {
+  const EosModel& model = read_kind(eos, eos_models(), "an equation of state");
+  refuse_foreign_keys(eos, eos_models(), model);
+  EosSpec spec;
+  spec.kind = model.kind;
+  spec.params = read_params(eos, model.params, "material '" + material + "', " + model.title + " EOS");
   eos.finish();
   return spec;
 }
 
-void read_johnson_cook(OptionReader& t, JohnsonCookSpec& jc) {
-  jc.A = t.required_number("A", Range::positive());
-  jc.B = t.required_number("B", Range::non_negative());
-  jc.n = t.required_number("n", Range::positive());
-  jc.C = t.number("C", jc.C, Range::non_negative());
-  jc.epsdot0 = t.number("epsdot0", jc.epsdot0, Range::positive());
-  // Thermal softening only with a heat capacity: T = T_room + e / cv.
-  jc.cv = t.number("cv", jc.cv, Range::non_negative());
-  jc.T_room = t.number("T_room", jc.T_room, Range::positive());
-  jc.m = t.number("m", jc.m, Range::positive());
-  const auto melt = t.number("T_melt", Range::positive());
-  if (jc.cv > 0) {
-    if (!melt) throw OptionError("missing required " + t.name("T_melt") + " (thermal softening is on: cv > 0)");
-    if (!(*melt > jc.T_room))
-      t.fail("T_melt", "must exceed T_room (" + number_text(jc.T_room) + "), got " + number_text(*melt));
-  }
-  jc.T_melt = melt.value_or(jc.T_melt);
-}
-
-StrengthSpec read_strength(OptionReader& strength) {
+StrengthSpec read_strength(OptionReader& strength, const std::string& material) {
+  const StrengthModel& model = read_kind(strength, strength_models(), "a strength model");
+  refuse_foreign_keys(strength, strength_models(), model);
   StrengthSpec spec;
-  const auto kind = strength.choice<StrengthKind>("kind", {{"none", StrengthKind::None},
-                                                           {"elastic", StrengthKind::Elastic},
-                                                           {"von-mises", StrengthKind::VonMises},
-                                                           {"johnson-cook", StrengthKind::JohnsonCook}});
-  if (!kind)
-    throw OptionError("missing required " + strength.name("kind") + " ('elastic', 'von-mises' or 'johnson-cook')");
-  spec.kind = *kind;
-  const std::initializer_list<const char*> jc = {"johnson-cook"};
-  refuse_foreign_keys(strength,
-                      {{"mu", {"elastic", "von-mises", "johnson-cook"}},
-                       {"yield", {"von-mises"}},
-                       {"hardening", {"von-mises"}},
-                       {"A", jc}, {"B", jc}, {"n", jc}, {"C", jc}, {"epsdot0", jc},
-                       {"m", jc}, {"T_room", jc}, {"T_melt", jc}, {"cv", jc}},
-                      *strength.string("kind"));
-  if (spec.kind != StrengthKind::None) spec.mu = strength.required_number("mu", Range::positive());
-  if (spec.kind == StrengthKind::VonMises) {
-    spec.yield = strength.required_number("yield", Range::positive());
-    spec.hardening = strength.number("hardening", 0.0, Range::non_negative());
+  spec.kind = model.kind;
+  spec.params = read_params(strength, model.params, "material '" + material + "', " + model.title + " strength");
+  if (model.check) {
+    std::string key;
+    const std::string why = model.check(spec.params, &key);
+    if (!why.empty()) strength.fail(key.c_str(), why);
   }
-  if (spec.kind == StrengthKind::JohnsonCook) read_johnson_cook(strength, spec.jc);
   strength.finish();
   return spec;
 }
@@ -133,15 +88,16 @@ int material(lua_State* L) {
   spec.rho0 = opt.required_number("rho0", Range::positive());
 
   if (!opt.has("eos"))
-    throw OptionError("missing required option 'eos' (a table { kind = 'linear' | 'mie-grueneisen', ... })");
+    throw OptionError("missing required option 'eos' (a table { kind = " + eos_kinds() + ", ... })");
   OptionReader eos = opt.table("eos");
-  spec.eos = read_eos(eos);
+  spec.eos = read_eos(eos, spec.name);
 
   if (opt.has("strength")) {
     OptionReader strength = opt.table("strength");
-    spec.strength = read_strength(strength);
-    if (spec.eos.kind == EosKind::IdealGas && spec.strength.kind != StrengthKind::None)
-      opt.fail("strength", "must be absent: an ideal gas has no strength");
+    spec.strength = read_strength(strength, spec.name);
+    if (!find_eos(spec.eos.kind)->takes_strength && spec.strength.any())
+      opt.fail("strength", std::string("must be absent: a material with the ") + find_eos(spec.eos.kind)->title +
+                               " EOS has no strength");
   }
   opt.finish();
 

@@ -68,6 +68,15 @@ class OptionReader {
     fail_choice(key, *s, names);
   }
 
+  // A word among `words` (the error lists them, with a did-you-mean).
+  std::optional<std::string> one_of(const char* key, const std::vector<std::string>& words) {
+    const auto s = string(key);
+    if (!s) return std::nullopt;
+    for (const auto& w : words)
+      if (*s == w) return s;
+    fail_choice(key, *s, words);
+  }
+
   // Pushes the raw value of `key` (nil if absent) for the caller to convert;
   // the caller pops it. Marks the key as known.
   int push(const char* key);

@@ -10,6 +10,8 @@
 #include "context.hpp"
 #include "convert.hpp"
 #include "handles.hpp"
+#include "model_params.hpp"
+#include "models/registry.hpp"
 #include "options.hpp"
 #include "suggest.hpp"
 
@@ -179,6 +181,13 @@ int simulation(lua_State* L) {
   sc.reorder_every = static_cast<long>(opt.integer("reorder_every", Range::at_least(0)).value_or(sc.reorder_every));
   read_output(opt, sc.output);
   read_guards(opt, sc);
+  // the optional passes a host or the engine registered, by name (models/registry.hpp)
+  for (const PassModel& m : pass_models()) {
+    if (!opt.has(m.name)) continue;
+    OptionReader t = opt.table(m.name);
+    sc.passes.push_back({m.name, read_params(t, m.params, std::string("pass '") + m.name + "'")});
+    t.finish();
+  }
   opt.finish();
 
   sim->id = static_cast<int>(ctx.sims.size());

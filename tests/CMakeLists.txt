@@ -35,8 +35,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/faults/faults.cmake)
 
 # The docs that are generated from the code agree with it.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
-add_test(NAME "docs: docs/fields.md is the output of sphlua --list-fields"
-  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/fields_doc --exe $<TARGET_FILE:sphlua> --check)
+add_test(NAME "docs: fields.md, models.md and the fuzz dictionary are what sphlua --list-fields and --list-models print"
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/reference_docs --exe $<TARGET_FILE:sphlua> --check)
 
 # Tiers (ctest -L): "fast", the unit and Lua-layer tests (catch_discover_tests
 # above; about a minute with -j2), to run while working; "deck", whole decks

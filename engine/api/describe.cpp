@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "materials/model_names.hpp"
+#include "models/registry.hpp"
 
 namespace sphlua {
 
@@ -27,19 +27,11 @@ std::string describe_scene(const SceneDescription& d) {
   }
   o << "materials:\n";
   for (const auto& m : scene.materials) {
-    o << "  " << m.name << ": rho0 " << m.rho0 << ", EOS " << eos_name(m.eos.kind);
-    if (m.eos.kind == EosKind::Linear) o << " (K " << m.eos.K << ")";
-    else if (m.eos.kind == EosKind::Tait) o << " (c0 " << m.eos.c0 << ", gamma " << m.eos.gamma << ")";
-    else if (m.eos.kind == EosKind::IdealGas) o << " (gamma " << m.eos.gamma << ")";
-    else o << " (C " << m.eos.C << ", S " << m.eos.S << ", Gamma " << m.eos.Gamma << ", tension "
-           << (m.eos.tension == MgTension::Linear ? "linear" : "cubic") << ")";
-    o << ", strength " << strength_name(m.strength.kind);
-    if (m.strength.kind != StrengthKind::None) o << " (mu " << m.strength.mu;
-    if (m.strength.kind == StrengthKind::VonMises) o << ", yield " << m.strength.yield;
-    if (m.strength.kind == StrengthKind::VonMises && m.strength.hardening > 0) o << ", hardening " << m.strength.hardening;
-    if (m.strength.kind == StrengthKind::JohnsonCook)
-      o << ", A " << m.strength.jc.A << ", B " << m.strength.jc.B << ", n " << m.strength.jc.n << ", C " << m.strength.jc.C;
-    if (m.strength.kind != StrengthKind::None) o << ")";
+    const EosModel* eos = find_eos(m.eos.kind);
+    const StrengthModel* st = find_strength(m.strength.kind);
+    o << "  " << m.name << ": rho0 " << m.rho0 << ", EOS " << eos->title << " ("
+      << params_text(eos->params, m.eos.params) << "), strength " << st->title;
+    if (m.strength.any()) o << " (" << params_text(st->params, m.strength.params) << ")";
     o << "\n";
   }
   o << "viscosity: ";

@@ -5,45 +5,38 @@
 #pragma once
 #include <array>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
+
+#include "models/parameters.hpp"
 
 namespace sphlua {
 
 using Vec3 = std::array<double, 3>;
 
-// Tait: P = rho0 c0^2 / gamma ((rho/rho0)^gamma - 1) (gamma = 1: the
-// stiffened-gas / isothermal P = c0^2 (rho - rho0)); ideal gas P = (gamma - 1) rho e.
-enum class EosKind { Linear, MieGruneisen, Tait, IdealGas };
-// Tensile branch of Mie-Grueneisen (docs/formulation.md 4): linear a0*eta (default,
-// Libersky et al. 1993) or the seed paper's a0*eta^3.
-enum class MgTension { Linear, Cubic };
-
+// A material's models by name, with their parameters as the deck gave them
+// (models/registry.hpp lists the kinds and their parameters: sphlua
+// --list-models, docs/models.md).
 struct EosSpec {
-  EosKind kind = EosKind::Linear;
-  double K = 0.0;      // linear: bulk modulus [Pa]
-  double C = 0.0;      // Mie-Grueneisen: bulk sound speed [m/s]
-  double S = 0.0;      // Mie-Grueneisen: Hugoniot slope
-  double Gamma = 0.0;  // Mie-Grueneisen: Grueneisen coefficient
-  MgTension tension = MgTension::Linear;
-  double c0 = 0.0;     // Tait: reference sound speed [m/s]
-  double gamma = 0.0;  // Tait exponent (>= 1) or ideal-gas ratio of specific heats (> 1)
-};
-
-enum class StrengthKind { None, Elastic, VonMises, JohnsonCook };
-
-// Johnson & Cook (1983): Y = (A + B eps_p^n) (1 + C ln(epsdot / epsdot0)) (1 - T*^m),
-// T* = (T - T_room) / (T_melt - T_room), T = T_room + e / cv.
-struct JohnsonCookSpec {
-  double A = 0, B = 0, n = 1, C = 0, epsdot0 = 1.0, m = 1, T_room = 293.0, T_melt = 0, cv = 0;
+  std::string kind = "linear";
+  ModelParams params;
+  // EosSpec::of("mie-grueneisen", {{"C", 3630}, {"S", 1.8}, {"Gamma", 1.81}})
+  static EosSpec of(std::string kind, std::map<std::string, double> numbers = {},
+                    std::map<std::string, std::string> words = {}) {
+    return {std::move(kind), {std::move(numbers), std::move(words)}};
+  }
 };
 
 struct StrengthSpec {
-  StrengthKind kind = StrengthKind::None;
-  double mu = 0.0;          // shear modulus [Pa]
-  double yield = 0.0;       // von Mises initial yield stress [Pa]
-  double hardening = 0.0;   // von Mises linear isotropic hardening modulus H: Y = yield + H eps_p
-  JohnsonCookSpec jc;
+  std::string kind = "none";  // "none": a fluid
+  ModelParams params;
+  bool any() const { return kind != "none"; }
+  // StrengthSpec::of("von-mises", {{"mu", 80e9}, {"yield", 0.6e9}})
+  static StrengthSpec of(std::string kind, std::map<std::string, double> numbers = {},
+                         std::map<std::string, std::string> words = {}) {
+    return {std::move(kind), {std::move(numbers), std::move(words)}};
+  }
 };
 
 struct MaterialSpec {
@@ -157,6 +150,12 @@ struct GuardSpec {
 // unknown) or plane stress (sigma_zz = 0, eps_zz solved; physics/plane_stress.hpp).
 enum class Planar { Strain, Stress };
 
+// An optional pass the deck enabled by name (models/registry.hpp PassModel).
+struct OptionalPassSpec {
+  std::string name;
+  ModelParams params;
+};
+
 struct SceneSpec {
   int dim = 0;
   Planar planar = Planar::Strain;  // dim 2 only
@@ -190,6 +189,7 @@ struct SceneSpec {
   std::vector<PlaneSpec> planes;
   std::vector<MaterialSpec> materials;
   std::vector<BodySpec> bodies;
+  std::vector<OptionalPassSpec> passes;  // each at the end of its stage, in this order
   OutputSpec output;
   GuardSpec guards;
 };

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "api/engine.hpp"
-#include "materials/eos.hpp"
+#include "models/registry.hpp"
 #include "pipeline/compiled_effects.hpp"
 
 namespace sphlua {
@@ -33,57 +33,48 @@ void require(bool ok, const std::string& option, const std::string& what) {
   if (!ok) throw SceneError(option, what);
 }
 
-void validate_material(const MaterialSpec& m) {
+// The models by name (models/registry.hpp) and their parameters against
+// their declarations: the one check of a model's ranges (the Lua layer runs
+// it when the deck declares the material, to name the deck line).
+void validate_material(MaterialSpec& m) {
   const std::string who = "material '" + m.name + "': ";
   require(std::isfinite(m.rho0) && m.rho0 > 0, "rho0", who + "rho0 must be > 0");
-  if (m.eos.kind == EosKind::Linear) {
-    require(std::isfinite(m.eos.K) && m.eos.K > 0, "eos.K", who + "the linear EOS needs K > 0");
-  } else if (m.eos.kind == EosKind::Tait) {
-    require(std::isfinite(m.eos.c0) && m.eos.c0 > 0, "eos.c0", who + "Tait needs c0 > 0");
-    require(std::isfinite(m.eos.gamma) && m.eos.gamma >= 1, "eos.gamma", who + "Tait needs gamma >= 1");
-  } else if (m.eos.kind == EosKind::IdealGas) {
-    require(std::isfinite(m.eos.gamma) && m.eos.gamma > 1, "eos.gamma", who + "an ideal gas needs gamma > 1");
-    require(m.strength.kind == StrengthKind::None, "strength", who + "an ideal gas has no strength");
-  } else {
-    require(std::isfinite(m.eos.C) && m.eos.C > 0, "eos.C", who + "Mie-Grueneisen needs C > 0");
-    require(std::isfinite(m.eos.S) && m.eos.S >= 0, "eos.S", who + "Mie-Grueneisen needs S >= 0");
-    require(std::isfinite(m.eos.Gamma) && m.eos.Gamma >= 0, "eos.Gamma", who + "Mie-Grueneisen needs Gamma >= 0");
+  const EosModel* eos = find_eos(m.eos.kind);
+  require(eos != nullptr, "eos.kind", who + "unknown EOS kind '" + m.eos.kind + "' (known: " + eos_kinds() + ")");
+  const StrengthModel* st = find_strength(m.strength.kind);
+  require(st != nullptr, "strength.kind",
+          who + "unknown strength kind '" + m.strength.kind + "' (known: " + strength_kinds() + ")");
+  try {
+    check_params(eos->params, m.eos.params, "material '" + m.name + "', " + eos->title + " EOS");
+  } catch (const ParamError& e) {
+    throw SceneError("eos." + e.key, e.what());
   }
-  if (m.strength.kind != StrengthKind::None)
-    require(std::isfinite(m.strength.mu) && m.strength.mu > 0, "strength.mu", who + "strength needs mu > 0");
-  if (m.strength.kind == StrengthKind::VonMises) {
-    require(std::isfinite(m.strength.yield) && m.strength.yield > 0, "strength.yield",
-            who + "von Mises needs yield > 0");
-    require(std::isfinite(m.strength.hardening) && m.strength.hardening >= 0, "strength.hardening",
-            who + "the hardening modulus must be >= 0");
+  try {
+    check_params(st->params, m.strength.params, "material '" + m.name + "', " + st->title + " strength");
+  } catch (const ParamError& e) {
+    throw SceneError("strength." + e.key, e.what());
   }
+  if (st->check) {
+    std::string key;
+    const std::string why = st->check(m.strength.params, &key);
+    require(why.empty(), "strength." + key, who + st->title + " strength: " + why);
+  }
+  require(eos->takes_strength || !m.strength.any(), "strength",
+          who + "a material with the " + eos->title + " EOS has no strength");
   // Parameters each in range can still give no usable sound speed (C^2 or
   // K / rho0 overflowing): the time step and the AV would be inf or NaN.
-  const char* eos_option = m.eos.kind == EosKind::Linear         ? "eos.K"
-                           : m.eos.kind == EosKind::MieGruneisen ? "eos.C"
-                           : m.eos.kind == EosKind::Tait         ? "eos.c0"
-                                                                 : "eos.gamma";
-  const double c2 = std::visit([&](const auto& eos) { return double(eos(m.rho0, 0.0).dpdrho); }, make_eos(m));
+  const std::string eos_option = "eos." + std::string(eos->params.empty() ? "kind" : eos->params.front().key);
+  const double c2 = eos->value(m.eos.params, m.rho0, m.rho0, 0.0).dpdrho;
   char c2_text[64];
   std::snprintf(c2_text, sizeof c2_text, std::isfinite(c2) ? "c^2 = %g" : "c^2 is not a finite number", c2);
   require(std::isfinite(c2) && c2 > 0, eos_option,
           who + "the EOS gives no finite, positive sound speed at rho0 (" + c2_text + ")");
-  if (m.strength.kind != StrengthKind::None)
-    require(std::isfinite(c2 + 4.0 / 3.0 * m.strength.mu / m.rho0), "strength.mu",
+  if (m.strength.any())
+    require(std::isfinite(c2 + 4.0 / 3.0 * m.strength.params.number("mu") / m.rho0), "strength.mu",
             who + "the shear modulus gives no finite sound speed at rho0");
-  if (m.strength.kind == StrengthKind::JohnsonCook) {
-    const auto& j = m.strength.jc;
-    require(std::isfinite(j.A + j.B + j.n + j.C + j.epsdot0), "strength.A",
-            who + "Johnson-Cook parameters must be finite");
-    require(j.A > 0, "strength.A", who + "Johnson-Cook needs A > 0");
-    require(j.B >= 0 && j.n > 0, "strength.B", who + "Johnson-Cook needs B >= 0 and n > 0");
-    require(j.C >= 0 && j.epsdot0 > 0, "strength.C", who + "Johnson-Cook needs C >= 0 and epsdot0 > 0");
-    require(j.cv >= 0 && (j.cv == 0 || (j.T_melt > j.T_room && j.m > 0)), "strength.T_melt",
-            who + "Johnson-Cook thermal softening needs cv > 0, T_melt > T_room and m > 0 (or cv = 0: none)");
-  }
 }
 
-void validate(const SceneSpec& s) {
+void validate(SceneSpec& s) {
   require(s.dim >= 1 && s.dim <= 3, "dim", "dim must be 1, 2 or 3");
   require(std::isfinite(s.hdx) && s.hdx > 0, "hdx", "hdx must be > 0");
   require(std::isfinite(s.cfl) && s.cfl > 0 && s.cfl <= 1, "cfl", "cfl must be in (0, 1]");
@@ -112,7 +103,7 @@ void validate(const SceneSpec& s) {
       require(pl.normal[d] == 0, "normal", "plane '" + pl.name + "': the normal has a component beyond dim");
   }
   require(!s.materials.empty(), "material", "the scene has no material");
-  for (const auto& m : s.materials) validate_material(m);
+  for (auto& m : s.materials) validate_material(m);
   require(!s.bodies.empty(), "body", "the scene has no body");
   for (const auto& b : s.bodies) {
     const std::string who = "body '" + b.name + "': ";
@@ -154,6 +145,19 @@ void validate(const SceneSpec& s) {
           require(b.x[i][d] >= s.guards.domain_min[d] && b.x[i][d] <= s.guards.domain_max[d], "domain",
                   who + "particle " + std::to_string(i) + " starts outside the domain (component " + std::to_string(d + 1) +
                       " = " + std::to_string(b.x[i][d]) + ")");
+  }
+  for (auto& pass : s.passes) {
+    const PassModel* m = find_pass(pass.name);
+    require(m != nullptr, pass.name, "no optional pass is registered as '" + pass.name + "'");
+    try {
+      check_params(m->params, pass.params, "pass '" + pass.name + "'");
+    } catch (const ParamError& e) {
+      throw SceneError(pass.name + "." + e.key, e.what());
+    }
+    if (m->check) {
+      const std::string why = m->check(pass.params, s);
+      require(why.empty(), pass.name, "pass '" + pass.name + "': " + why);
+    }
   }
   require(std::isfinite(s.guards.max_speed) && s.guards.max_speed >= 0, "max_speed", "max_speed must be > 0");
   require(s.guards.dt_collapse > 0 && s.guards.dt_collapse < 1, "dt_collapse", "dt_collapse must be in (0, 1)");

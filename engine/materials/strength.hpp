@@ -78,6 +78,11 @@ inline Real radial_return(Mat3& S, Real mu, Real yield, Real H = 0.0) {
 }
 
 // Yield models: the flow stress as a function of the particle's state.
+// No yield model: elastic.
+struct NoYield {
+  static constexpr const char* name = "elastic";
+};
+
 struct PerfectPlasticity {
   Real Y;
   static constexpr const char* name = "von Mises perfectly plastic";

@@ -10,7 +10,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "materials/eos.hpp"
+#include "materials/eos/eos_state.hpp"
 #include "materials/strength.hpp"
 #include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
@@ -55,11 +55,6 @@ class EosPass final : public Pass<D> {
       P.c[i] = std::sqrt(s.dpdrho + shear / rho);
     });
   }
-};
-
-// No yield model: elastic.
-struct NoYield {
-  static constexpr const char* name = "elastic";
 };
 
 template <int D, class Yield>

@@ -1,10 +1,9 @@
 // The point passes of a material, for one dimension, SPHLUA_DIM: this file
 // is compiled once per dimension (engine/CMakeLists.txt). The material's
-// models are template arguments of its passes, so their particle loops have
-// no switch on the model.
-#include "materials/model_names.hpp"
-#include "physics/constitutive_pass.hpp"
-#include "physics/plane_stress.hpp"
+// models come from the registry (models/registry.hpp), whose entries made
+// their passes with the model as a template argument, so the particle loops
+// have no switch on the model.
+#include "models/registry.hpp"
 #include "pipeline/compiled_effects.hpp"
 #include "pipeline/pass_factories.hpp"
 
@@ -12,29 +11,16 @@ namespace sphlua {
 
 template <int D>
 void add_material_passes(Pipeline<D>& pipe, const MaterialSpec& mat, const std::vector<int>& idx, bool plane_stress) {
-  const Real mu = mat.strength.kind == StrengthKind::None ? 0.0 : mat.strength.mu;
-  const auto& st = mat.strength;
-  // The yield model is a template argument of the strength pass; plane
-  // stress (2-D option) has its own pass that also solves d_zz.
-  auto add_strength = [&](auto yield) {
-    using Y = decltype(yield);
-    if constexpr (effect_compiled(Effect::Strength)) {
-      if constexpr (D == 2)
-        if (plane_stress) { pipe.add(std::make_unique<PlaneStressPass<Y>>(mat.name, mu, yield, idx)); return; }
-      pipe.add(std::make_unique<StrengthPass<D, Y>>(mat.name, mu, yield, idx));
-    }
-  };
-  if (st.kind == StrengthKind::Elastic) add_strength(NoYield{});
-  else if (st.kind == StrengthKind::VonMises && st.hardening == 0.0) add_strength(PerfectPlasticity{st.yield});
-  else if (st.kind == StrengthKind::VonMises) add_strength(LinearHardening{st.yield, st.hardening});
-  else if (st.kind == StrengthKind::JohnsonCook) {
-    const auto& j = st.jc;
-    add_strength(JohnsonCook{j.A, j.B, j.n, j.C, j.epsdot0, j.m, j.T_room, j.T_melt, j.cv});
+  const EosModel& eos = *find_eos(mat.eos.kind);
+  const StrengthModel& strength = *find_strength(mat.strength.kind);
+  MaterialPassArgs a{mat.name, &mat.strength.params, mat.rho0, 0.0, idx, plane_stress};
+  if (mat.strength.any()) {
+    a.mu = mat.strength.params.number("mu");
+    if constexpr (effect_compiled(Effect::Strength))
+      if (auto make = pass_for<D>(strength)) pipe.add(make(a));
   }
-  std::visit([&](const auto& eos) {
-    using E = std::decay_t<decltype(eos)>;
-    pipe.add(std::make_unique<EosPass<D, E>>(mat.name, eos, mu, idx, eos_name(mat.eos.kind), plane_stress));
-  }, make_eos(mat));
+  a.params = &mat.eos.params;
+  pipe.add(pass_for<D>(eos)(a));
 }
 
 template void add_material_passes<SPHLUA_DIM>(Pipeline<SPHLUA_DIM>&, const MaterialSpec&, const std::vector<int>&, bool);

@@ -5,6 +5,7 @@
 
 #include "boundaries/mirror_planes.hpp"
 #include "kernels/kernel_batch.hpp"
+#include "models/registry.hpp"
 #include "neighbors/pair_store.hpp"
 #include "physics/artificial_stress.hpp"
 #include "physics/av_switch_pass.hpp"
@@ -86,6 +87,9 @@ BuiltPipeline<D> build_pipeline(const SceneSpec& scene, const SceneEffects& fx, 
   // forces) and the tangential force of everything else.
   if constexpr (effect_compiled(Effect::Friction))
     if (P.fields.friction) pipe.add(make_wall_friction_pass<D>(fx.pair, o, out.mirror));
+  // The optional passes of the registry (models/registry.hpp), each at the
+  // end of its stage: the pipeline runs a stage's passes in the order added.
+  for (const auto& spec : scene.passes) pipe.add(pass_for<D>(*find_pass(spec.name))(spec.params, scene));
   return out;
 }
 

@@ -9,7 +9,7 @@ SceneEffects scene_effects(const SceneSpec& scene, int dim) {
   SceneEffects out;
   FieldSet& fs = out.fields;
   for (const auto& b : scene.bodies)
-    if (scene.materials[b.material].strength.kind != StrengthKind::None) fs.strength = true;
+    if (scene.materials[b.material].strength.any()) fs.strength = true;
   fs.viscosity = scene.viscosity.enabled;
   fs.correction = fs.viscosity && scene.correction.kind != CorrectionKind::Off;
   fs.artificial_stress = scene.artificial_stress.enabled;
@@ -25,7 +25,7 @@ SceneEffects scene_effects(const SceneSpec& scene, int dim) {
   if (scene.planar == Planar::Stress) {
     if (dim != 2) throw SceneError("planar", "plane stress is a 2-D option (this scene has dim = " + std::to_string(dim) + ")");
     for (const auto& m : scene.materials)
-      if (m.strength.kind == StrengthKind::None)
+      if (!m.strength.any())
         throw SceneError("planar", "plane stress (sigma_zz = 0) needs every material to have strength, and material '" +
                                        m.name + "' has none (a fluid sheet would simply flow at zero pressure)");
     fs.plane_stress = true;

@@ -47,10 +47,8 @@ SceneSpec scene(bool output) {
   MaterialSpec m;
   m.name = "steel";
   m.rho0 = 7850;
-  m.eos.K = 160e9;
-  m.strength.kind = StrengthKind::VonMises;
-  m.strength.mu = 80e9;
-  m.strength.yield = 0.3e9;
+  m.eos.params.numbers["K"] = 160e9;
+  m.strength = StrengthSpec::of("von-mises", {{"mu", 80e9}, {"yield", 0.3e9}});
   s.materials.push_back(m);
   for (int k = 0; k < 2; ++k) {
     BodySpec b;

@@ -231,11 +231,11 @@ TEST_CASE("material options are checked per EOS and strength kind", "[options]")
   CHECK_THAT(mat("eos = { kind = 'mie-grueneisen', C = 5000, S = 1.5, gamma = 2 }"),
              Contains("option 'eos.gamma' applies to kinds 'tait', 'ideal-gas' only, this one is 'mie-grueneisen'"));
   CHECK_THAT(mat("eos = { kind = 'ideal-gas', gamma = 1.4 }, strength = { kind = 'elastic', mu = 1 }"),
-             Contains("option 'strength' must be absent: an ideal gas has no strength"));
+             Contains("option 'strength' must be absent: a material with the ideal gas EOS has no strength"));
   CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'johnson-cook', mu = 1, A = 1, B = 1 }"),
              Contains("missing required option 'strength.n'"));
   CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'johnson-cook', mu = 1, A = 1, B = 1, n = 0.3, cv = 400 }"),
-             Contains("missing required option 'strength.T_melt' (thermal softening is on: cv > 0)"));
+             Contains("option 'strength.T_melt' is required: thermal softening is on (cv > 0)"));
   CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'johnson-cook', mu = 1, A = 1, B = 1, n = 0.3, "
                  "cv = 400, T_melt = 200 }"),
              Contains("option 'strength.T_melt' must exceed T_room (293), got 200"));

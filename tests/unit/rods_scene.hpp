@@ -34,8 +34,7 @@ inline SceneSpec rods_scene(const RodsOptions& o) {
   MaterialSpec m;
   m.name = "aluminium";
   m.rho0 = o.rho0;
-  m.eos.kind = EosKind::Linear;
-  m.eos.K = o.E;
+  m.eos = EosSpec::of("linear", {{"K", o.E}});
   s.materials.push_back(m);
   const double dx = o.L / o.n;
   for (int side = 0; side < 2; ++side) {

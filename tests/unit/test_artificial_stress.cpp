@@ -36,9 +36,8 @@ TEST_CASE("artificial stress in a run: R from the current stress, in every scene
     MaterialSpec m;
     m.name = "rubber";
     m.rho0 = 1000;
-    m.eos.K = 3.25e6;
-    m.strength.kind = StrengthKind::Elastic;
-    m.strength.mu = 7.2e5;
+    m.eos.params.numbers["K"] = 3.25e6;
+    m.strength = StrengthSpec::of("elastic", {{"mu", 7.2e5}});
     s.materials.push_back(m);
     BodySpec b;
     b.name = "block";

@@ -14,8 +14,7 @@ MaterialSpec water_like() {
   MaterialSpec m;
   m.name = "fluid";
   m.rho0 = 1000;
-  m.eos.kind = EosKind::Linear;
-  m.eos.K = 2.2e9;
+  m.eos = EosSpec::of("linear", {{"K", 2.2e9}});
   return m;
 }
 
@@ -59,7 +58,7 @@ double interior_heat_plain_av(const SceneSpec& s) {
 
 TEST_CASE("Balsara switch: off in simple shear, on in compression", "[viscosity][balsara]") {
   for (const MaterialSpec& m : {steel(), water_like()}) {
-    INFO("material " << m.name << (m.strength.kind == StrengthKind::None ? " (own gradient)" : " (L)"));
+    INFO("material " << m.name << (!m.strength.any() ? " (own gradient)" : " (L)"));
     // simple shear v_x = 200/s y: div v = 0, |curl v| = 200/s, and
     // v_ij . x_ij = 200 x_ij y_ij fires the Monaghan term in half the pairs
     const SceneSpec shear = block(m, 0, 200, 0, 0, AvSwitch::Balsara);

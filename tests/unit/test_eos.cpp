@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "materials/eos.hpp"
+#include "api/scene.hpp"
+#include "models/registry.hpp"
 
 using namespace sphlua;
 
@@ -73,13 +75,12 @@ TEST_CASE("eos: Mie-Grueneisen tension branch, linear by default, cubic as an op
   // the scene option reaches the EOS
   MaterialSpec m;
   m.rho0 = kRho0;
-  m.eos.kind = EosKind::MieGruneisen;
-  m.eos.C = kC;
-  m.eos.S = kS;
-  m.eos.Gamma = kGamma;
-  CHECK(rel(std::visit([&](const auto& q) { return q(rho, e).p; }, make_eos(m)), -4.0561557295625e9) < 1e-12);
-  m.eos.tension = MgTension::Cubic;
-  CHECK(rel(std::visit([&](const auto& q) { return q(rho, e).p; }, make_eos(m)), 1.3362925919260938e9) < 1e-12);
+  m.eos = EosSpec::of("mie-grueneisen", {{"C", kC}, {"S", kS}, {"Gamma", kGamma}});
+  const EosModel& mg = *find_eos("mie-grueneisen");
+  check_params(mg.params, m.eos.params, "test");  // fills tension = linear
+  CHECK(rel(mg.value(m.eos.params, m.rho0, rho, e).p, -4.0561557295625e9) < 1e-12);
+  m.eos.params.words["tension"] = "cubic";
+  CHECK(rel(mg.value(m.eos.params, m.rho0, rho, e).p, 1.3362925919260938e9) < 1e-12);
 }
 
 TEST_CASE("eos: Mie-Grueneisen dP/drho is the isentropic derivative (de = P/rho^2 drho)", "[eos]") {

@@ -128,7 +128,7 @@ TEST_CASE("gradient correction: momentum stays conserved, the stress changes at 
   // momentum is conserved to round-off either way; the deviatoric stress of
   // the surface particles is what the correction changes.
   auto run = [](bool corrected) {
-    SceneSpec s = test::straining_block(test::steel(1e30, StrengthKind::Elastic), 50);
+    SceneSpec s = test::straining_block(test::steel(1e30, "elastic"), 50);
     s.gradient_correction = corrected;
     // no symmetry that would keep the momentum zero by itself
     for (std::size_t i = 0; i < s.bodies[0].x.size(); ++i) {

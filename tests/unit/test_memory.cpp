@@ -24,7 +24,7 @@ SceneSpec hydro_block(int dim, const ShapePtr& shape, long max_steps) {
   s.hdx = 1.3;
   s.max_steps = max_steps;
   MaterialSpec m = sphlua::test::steel();
-  m.strength.kind = StrengthKind::None;
+  m.strength = {};
   s.materials.push_back(m);
   BodySpec b;
   b.name = "block";

@@ -23,25 +23,20 @@ constexpr double kR = 5e-3, kDx = 0.5e-3, kV = 200.0, kRho0 = 7850.0;
 struct DiscsOptions {
   bool av = true;
   bool correction = false;
-  StrengthKind strength = StrengthKind::VonMises;
-  EosKind eos = EosKind::Linear;
+  std::string strength = "von-mises";  // or "elastic", "none"
+  std::string eos = "linear";          // or "mie-grueneisen"
   long steps = 200;      // max_steps (0: run to t_end)
   double t_end = 0.0;
   double cfl = 0.3;
 };
 
-MaterialSpec steel(StrengthKind strength, EosKind eos) {
+MaterialSpec steel(const std::string& strength, const std::string& eos) {
   MaterialSpec m;
   m.name = "steel";
   m.rho0 = kRho0;
-  m.eos.kind = eos;
-  m.eos.K = 160e9;
-  m.eos.C = 3630.0;
-  m.eos.S = 1.8;
-  m.eos.Gamma = 1.81;
-  m.strength.kind = strength;
-  m.strength.mu = 80e9;
-  m.strength.yield = 0.6e9;
+  m.eos = eos == "linear" ? EosSpec::of(eos, {{"K", 160e9}}) : EosSpec::of(eos, {{"C", 3630.0}, {"S", 1.8}, {"Gamma", 1.81}});
+  if (strength == "von-mises") m.strength = StrengthSpec::of(strength, {{"mu", 80e9}, {"yield", 0.6e9}});
+  else if (strength == "elastic") m.strength = StrengthSpec::of(strength, {{"mu", 80e9}});
   return m;
 }
 
@@ -235,13 +230,13 @@ DiscsResult run_discs(const DiscsOptions& o) {
     r.max_dp_pred = std::max(r.max_dp_pred, dpp);
     r.max_corr_dp = std::max(r.max_corr_dp, cp);
     r.max_energy_drift = std::max(r.max_energy_drift, std::abs(s.total_energy() - e0) / e0);
-    if (o.strength == StrengthKind::VonMises)
+    if (o.strength == "von-mises")
       r.max_mean_eps_p = std::max(r.max_mean_eps_p, s.reduce("eps_p", Reduce::Mean));
     r.min_sigma_xx = std::min(r.min_sigma_xx, s.reduce("sigma_xx", Reduce::Min));
     const Vec3 fc = s.contact_force(0);
     if (s.step() > 0 && s.step() % 50 == 0 && std::hypot(fc[0], fc[1]) > 0) {
       RefOptions ro;
-      ro.strength = o.strength != StrengthKind::None;
+      ro.strength = o.strength != "none";
       ro.av = o.av;
       ro.correction = corr;
       ro.dt = s.time() - t_prev;
@@ -263,12 +258,12 @@ DiscsResult run_discs(const DiscsOptions& o) {
 }  // namespace
 
 TEST_CASE("2-D discs: linear momentum is conserved to round-off (AV on, plastic)", "[momentum2d][conservation]") {
-  for (EosKind eos : {EosKind::Linear, EosKind::MieGruneisen}) {
+  for (const std::string eos : {"linear", "mie-grueneisen"}) {
     DiscsOptions o;
     o.eos = eos;
     const auto r = run_discs(o);
     const double scale = r.m_total * kV;
-    INFO((eos == EosKind::Linear ? "linear" : "Mie-Grueneisen") << " EOS: " << r.particles << " particles ("
+    INFO(eos << " EOS: " << r.particles << " particles ("
          << r.left << " + " << r.right << "), " << r.steps << " steps, max |p - p0| / (M v0) = " << r.max_dp / scale
          << ", mean eps_p " << r.max_mean_eps_p << ", min sigma_xx " << r.min_sigma_xx);
     CHECK(r.steps == 200);
@@ -315,7 +310,7 @@ namespace {
 // be conserved up to the leapfrog's time-integration error (docs/formulation.md
 // 3), which is second order: halving dt over the same simulated time must
 // shrink the drift (about 4x; < 0.35 as in the rods test).
-void check_energy_drift(StrengthKind strength) {
+void check_energy_drift(const std::string& strength) {
   DiscsOptions o;
   o.av = false;
   o.strength = strength;
@@ -342,7 +337,7 @@ void check_energy_drift(StrengthKind strength) {
 }  // namespace
 
 TEST_CASE("2-D discs (elastic, AV off): total energy drift < 1e-3 and shrinking with dt", "[momentum2d][conservation][energy]") {
-  check_energy_drift(StrengthKind::Elastic);
+  check_energy_drift("elastic");
 }
 
 // Without strength the momentum and work passes book each particle's own
@@ -353,7 +348,7 @@ TEST_CASE("2-D discs (elastic, AV off): total energy drift < 1e-3 and shrinking 
 // 5.0e-5 (ratio 0.24) at cfl 0.3 and 0.15.
 TEST_CASE("2-D discs (hydrodynamic, AV off): total energy drift < 1e-3 and shrinking with dt",
           "[momentum2d][conservation][energy]") {
-  check_energy_drift(StrengthKind::None);
+  check_energy_drift("none");
 }
 
 namespace {
@@ -367,7 +362,7 @@ struct SpinResult {
   long steps = 0;
 };
 
-SpinResult run_spin(double omega, StrengthKind strength, double dx = kDx, long steps = 200) {
+SpinResult run_spin(double omega, const std::string& strength, double dx = kDx, long steps = 200) {
   DiscsOptions o;
   o.av = false;
   o.strength = strength;
@@ -400,10 +395,10 @@ SpinResult run_spin(double omega, StrengthKind strength, double dx = kDx, long s
     r.max_rel_torque = std::max(r.max_rel_torque, std::abs(Lz - Lz0 - impulse) / std::abs(Lz0));
     if (v.step() % 50 == 0) {
       RefOptions ro;
-      ro.strength = strength != StrengthKind::None;
+      ro.strength = strength != "none";
       r.max_rel_acc = std::max(r.max_rel_acc, reference_mismatch(v, ro).a);
     }
-    if (strength != StrengthKind::None) r.max_s = std::max(r.max_s, v.reduce("von_mises", Reduce::Max));
+    if (strength != "none") r.max_s = std::max(r.max_s, v.reduce("von_mises", Reduce::Max));
     r.steps = v.step();
     r.t = v.time();
   });
@@ -419,7 +414,7 @@ TEST_CASE("2-D rotating disc: angular momentum (pressure exact; elastic to the S
 
   // Pressure only: pair forces along x_ij, leapfrog kicks and drifts both
   // conserve Lz exactly: round-off.
-  const auto hy = run_spin(omega, StrengthKind::None);
+  const auto hy = run_spin(omega, "none");
   INFO("no strength: max |dLz|/Lz " << hy.max_rel_dLz << ", acceleration vs formula " << hy.max_rel_acc);
   CHECK(hy.steps == 200);
   CHECK(hy.max_rel_dLz < 1e-12);
@@ -446,9 +441,9 @@ TEST_CASE("2-D rotating disc: angular momentum (pressure exact; elastic to the S
   //  (3) the drift stays at its measured size (< 1.5e-2, 2x margin), is
   //      independent of omega (a spurious stress that is not linear in the
   //      velocity gradient would break this) and converges with dx.
-  const auto el = run_spin(omega, StrengthKind::Elastic);
-  const auto el_slow = run_spin(omega / 10, StrengthKind::Elastic);
-  const auto el_fine = run_spin(omega, StrengthKind::Elastic, kDx / 2, 2 * el.steps);  // same simulated time
+  const auto el = run_spin(omega, "elastic");
+  const auto el_slow = run_spin(omega / 10, "elastic");
+  const auto el_fine = run_spin(omega, "elastic", kDx / 2, 2 * el.steps);  // same simulated time
   INFO("elastic: max |dLz|/Lz " << el.max_rel_dLz << " (omega/10: " << el_slow.max_rel_dLz << "; dx/2 over "
        << el_fine.t << " s: " << el_fine.max_rel_dLz << "), torque impulse residual " << el.max_rel_torque
        << ", acceleration vs formula " << el.max_rel_acc << ", max von Mises " << el.max_s);

@@ -27,8 +27,7 @@ SceneSpec bare() {
   MaterialSpec m;
   m.name = "m";
   m.rho0 = 1000.0;
-  m.eos.kind = EosKind::Linear;
-  m.eos.K = 1e9;
+  m.eos = EosSpec::of("linear", {{"K", 1e9}});
   s.materials.push_back(m);
   for (int k = 0; k < 2; ++k) {
     BodySpec b;
@@ -50,7 +49,7 @@ struct Effect {
 }  // namespace
 
 TEST_CASE("pipeline: a disabled effect has no pass and no field", "[pipeline]") {
-  auto elastic = [](SceneSpec& s) { s.materials[0].strength.kind = StrengthKind::Elastic; s.materials[0].strength.mu = 1e9; };
+  auto elastic = [](SceneSpec& s) { s.materials[0].strength = StrengthSpec::of("elastic", {{"mu", 1e9}}); };
   auto wall = [](double friction) {  // a wall below the blocks
     PlaneSpec p;
     p.name = "wall";

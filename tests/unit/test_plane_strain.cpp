@@ -14,7 +14,7 @@ TEST_CASE("plane strain: uniaxial straining builds S_zz = -(S_xx + S_yy)", "[str
   // v_x = -k x, v_y = 0: L = diag(-k, 0, 0), dev D = diag(-2k/3, k/3, k/3), so
   // after time t: S_xx = -4 mu k t / 3, S_yy = S_zz = 2 mu k t / 3. A 2-D code
   // that drops S_zz would give S_yy = -S_xx instead.
-  auto sim = Simulation::create(straining_block(steel(1e30, StrengthKind::Elastic)));
+  auto sim = Simulation::create(straining_block(steel(1e30, "elastic")));
   const double k = 100.0;  // 1/s, straining_block's rate
   sim->advance(20);
   auto& st = sim->state();
@@ -42,7 +42,7 @@ TEST_CASE("fixed particles keep their prescribed motion and push back", "[bounda
   MaterialSpec al;
   al.name = "al";
   al.rho0 = 2700;
-  al.eos.K = 70e9;
+  al.eos.params.numbers["K"] = 70e9;
   s.materials.push_back(al);
   BodySpec rod, wall;
   rod.name = "rod";
@@ -75,7 +75,7 @@ TEST_CASE("volume-form continuity: same rods physics, exact for uniform mass", "
   MaterialSpec al;
   al.name = "al";
   al.rho0 = 2700;
-  al.eos.K = 70e9;
+  al.eos.params.numbers["K"] = 70e9;
   s.materials.push_back(al);
   BodySpec rod;
   rod.name = "rod";
@@ -115,7 +115,7 @@ TEST_CASE("volume form at a density jump of 20: energy conserved, transmitted st
   MaterialSpec light, heavy;
   light.name = "light";
   light.rho0 = rho;
-  light.eos.K = K;
+  light.eos.params.numbers["K"] = K;
   heavy = light;
   heavy.name = "heavy";
   heavy.rho0 = ratio * rho;

@@ -35,10 +35,8 @@ Plateau confined_strip(Planar planar, double t_end) {
   MaterialSpec m;
   m.name = "steel";
   m.rho0 = rho0;
-  m.eos.kind = EosKind::Linear;
-  m.eos.K = E / (3 * (1 - 2 * nu));
-  m.strength.kind = StrengthKind::Elastic;
-  m.strength.mu = E / (2 * (1 + nu));
+  m.eos = EosSpec::of("linear", {{"K", E / (3 * (1 - 2 * nu))}});
+  m.strength = StrengthSpec::of("elastic", {{"mu", E / (2 * (1 + nu))}});
   s.materials.push_back(m);
   BodySpec b;
   b.name = "strip";
@@ -120,6 +118,6 @@ TEST_CASE("plane stress: the von Mises return keeps sigma_zz = 0 and lands on th
 TEST_CASE("plane stress: refused outside 2-D and for a material without strength", "[strength][plane-stress]") {
   SceneSpec s = straining_block(steel(1e6), 1);
   s.planar = Planar::Stress;
-  s.materials[0].strength.kind = StrengthKind::None;
+  s.materials[0].strength = {};
   CHECK_THROWS_WITH(Simulation::create(s), Catch::Contains("needs every material to have strength"));
 }

@@ -132,7 +132,7 @@ TEST_CASE("stability: 100,000 steps of a vibrating rod keep the total energy bou
   MaterialSpec m;
   m.name = "al";
   m.rho0 = kRho0;
-  m.eos.K = kK;
+  m.eos.params.numbers["K"] = kK;
   s.materials.push_back(m);
   BodySpec b;
   b.name = "rod";
@@ -187,24 +187,24 @@ TEST_CASE("stability: a material that cannot work is refused before the run, nam
     return refused_option(c);
   };
   CHECK(with([](MaterialSpec&) {}).empty());
-  CHECK_THAT(with([](MaterialSpec& c) { c.eos.K = 0; }), Contains("eos.K: material 'bad': the linear EOS needs K > 0"));
-  CHECK_THAT(with([](MaterialSpec& c) { c.eos.K = -70e9; }), Contains("eos.K:"));
-  CHECK_THAT(with([](MaterialSpec& c) { c.eos = {EosKind::MieGruneisen, 0, -5240, 1.4, 2.0}; }), Contains("eos.C: "));
-  CHECK_THAT(with([](MaterialSpec& c) { c.eos = {EosKind::MieGruneisen, 0, 0, 1.4, 2.0}; }), Contains("eos.C: "));
-  CHECK_THAT(with([](MaterialSpec& c) { c.eos.kind = EosKind::Tait; c.eos.c0 = 0; c.eos.gamma = 7; }),
+  CHECK_THAT(with([](MaterialSpec& c) { c.eos.params.numbers["K"] = 0; }), Contains("eos.K: material 'bad', linear EOS: K must be > 0, got 0"));
+  CHECK_THAT(with([](MaterialSpec& c) { c.eos.params.numbers["K"] = -70e9; }), Contains("eos.K:"));
+  CHECK_THAT(with([](MaterialSpec& c) { c.eos = EosSpec::of("mie-grueneisen", {{"C", -5240}, {"S", 1.4}, {"Gamma", 2.0}}); }), Contains("eos.C: "));
+  CHECK_THAT(with([](MaterialSpec& c) { c.eos = EosSpec::of("mie-grueneisen", {{"C", 0}, {"S", 1.4}, {"Gamma", 2.0}}); }), Contains("eos.C: "));
+  CHECK_THAT(with([](MaterialSpec& c) { c.eos = EosSpec::of("tait", {{"c0", 0}, {"gamma", 7}}); }),
              Contains("eos.c0: "));
-  CHECK_THAT(with([](MaterialSpec& c) { c.eos.kind = EosKind::Tait; c.eos.c0 = -1480; c.eos.gamma = 7; }),
+  CHECK_THAT(with([](MaterialSpec& c) { c.eos = EosSpec::of("tait", {{"c0", -1480}, {"gamma", 7}}); }),
              Contains("eos.c0: "));
-  CHECK_THAT(with([](MaterialSpec& c) { c.eos.kind = EosKind::IdealGas; c.eos.gamma = 1; c.strength = {}; }),
+  CHECK_THAT(with([](MaterialSpec& c) { c.eos = EosSpec::of("ideal-gas", {{"gamma", 1}}); c.strength = {}; }),
              Contains("eos.gamma: "));
-  CHECK_THAT(with([](MaterialSpec& c) { c.strength.mu = -26e9; }), Contains("strength.mu: "));
-  CHECK_THAT(with([](MaterialSpec& c) { c.strength.kind = StrengthKind::VonMises; c.strength.yield = 0; }),
+  CHECK_THAT(with([](MaterialSpec& c) { c.strength.params.numbers["mu"] = -26e9; }), Contains("strength.mu: "));
+  CHECK_THAT(with([](MaterialSpec& c) { c.strength = StrengthSpec::of("von-mises", {{"mu", 26e9}, {"yield", 0}}); }),
              Contains("strength.yield: "));
   // Finite parameters whose sound speed is not: C^2 and K / rho0 overflow.
-  CHECK_THAT(with([](MaterialSpec& c) { c.eos = {EosKind::MieGruneisen, 0, 1e200, 1.4, 2.0}; }),
+  CHECK_THAT(with([](MaterialSpec& c) { c.eos = EosSpec::of("mie-grueneisen", {{"C", 1e200}, {"S", 1.4}, {"Gamma", 2.0}}); }),
              Contains("eos.C: material 'bad': the EOS gives no finite, positive sound speed at rho0"));
-  CHECK_THAT(with([](MaterialSpec& c) { c.rho0 = 1e-300; c.eos.K = 1e300; c.strength = {}; }),
+  CHECK_THAT(with([](MaterialSpec& c) { c.rho0 = 1e-300; c.eos.params.numbers["K"] = 1e300; c.strength = {}; }),
              Contains("eos.K: material 'bad': the EOS gives no finite, positive sound speed at rho0"));
-  CHECK_THAT(with([](MaterialSpec& c) { c.rho0 = 1e-200; c.strength.mu = 1e300; }),
+  CHECK_THAT(with([](MaterialSpec& c) { c.rho0 = 1e-200; c.strength.params.numbers["mu"] = 1e300; }),
              Contains("strength.mu: material 'bad': the shear modulus gives no finite sound speed at rho0"));
 }

@@ -40,15 +40,13 @@ inline std::string slurp(const std::filesystem::path& p) {
 }
 
 // Steel, linear EOS (K = 160 GPa), mu = 80 GPa; von Mises with `yield` by default.
-inline MaterialSpec steel(double yield = 0.3e9, StrengthKind kind = StrengthKind::VonMises) {
+inline MaterialSpec steel(double yield = 0.3e9, const std::string& kind = "von-mises") {
   MaterialSpec m;
   m.name = "steel";
   m.rho0 = 7850;
-  m.eos.kind = EosKind::Linear;
-  m.eos.K = 160e9;
-  m.strength.kind = kind;
-  m.strength.mu = 80e9;
-  m.strength.yield = yield;
+  m.eos = EosSpec::of("linear", {{"K", 160e9}});
+  m.strength = kind == "von-mises" ? StrengthSpec::of(kind, {{"mu", 80e9}, {"yield", yield}})
+                                   : StrengthSpec::of(kind, {{"mu", 80e9}});
   return m;
 }
 
@@ -57,10 +55,8 @@ inline MaterialSpec elastic(const std::string& name, double rho0, double K, doub
   MaterialSpec m;
   m.name = name;
   m.rho0 = rho0;
-  m.eos.kind = EosKind::Linear;
-  m.eos.K = K;
-  m.strength.kind = StrengthKind::Elastic;
-  m.strength.mu = mu;
+  m.eos = EosSpec::of("linear", {{"K", K}});
+  m.strength = StrengthSpec::of("elastic", {{"mu", mu}});
   return m;
 }
 

@@ -1,0 +1,99 @@
+#include "models/parameters.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace sphlua {
+
+namespace {
+// The shortest text that reads back as v, as the Lua layer prints numbers.
+std::string num(double v) { return fmt::format("{}", v); }
+}  // namespace
+
+double ModelParams::number(const std::string& key) const {
+  const auto it = numbers.find(key);
+  if (it == numbers.end()) throw std::logic_error("model parameter '" + key + "' read before it was checked");
+  return it->second;
+}
+
+const std::string& ModelParams::word(const std::string& key) const {
+  const auto it = words.find(key);
+  if (it == words.end()) throw std::logic_error("model parameter '" + key + "' read before it was checked");
+  return it->second;
+}
+
+ParamSpec positive(const char* key, const char* units, const char* meaning, std::optional<double> fallback) {
+  ParamSpec s{key, units, meaning};
+  s.lo = 0;
+  s.lo_open = true;
+  s.fallback = fallback;
+  return s;
+}
+ParamSpec non_negative(const char* key, const char* units, const char* meaning, std::optional<double> fallback) {
+  ParamSpec s{key, units, meaning};
+  s.lo = 0;
+  s.fallback = fallback;
+  return s;
+}
+ParamSpec above(double lo, const char* key, const char* units, const char* meaning, std::optional<double> fallback) {
+  ParamSpec s{key, units, meaning};
+  s.lo = lo;
+  s.lo_open = true;
+  s.fallback = fallback;
+  return s;
+}
+ParamSpec at_least(double lo, const char* key, const char* units, const char* meaning, std::optional<double> fallback) {
+  ParamSpec s{key, units, meaning};
+  s.lo = lo;
+  s.fallback = fallback;
+  return s;
+}
+ParamSpec one_of(const char* key, const char* meaning, std::vector<const char*> words) {
+  ParamSpec s{key, "-", meaning};
+  s.words = std::move(words);
+  return s;
+}
+
+std::string range_text(const ParamSpec& s) {
+  if (!s.words.empty()) {
+    std::string t = "one of ";
+    for (std::size_t k = 0; k < s.words.size(); ++k) t += (k ? ", '" : "'") + std::string(s.words[k]) + "'";
+    return t;
+  }
+  const bool lo = std::isfinite(s.lo), hi = std::isfinite(s.hi);
+  if (lo && hi)
+    return "in " + std::string(s.lo_open ? "(" : "[") + num(s.lo) + ", " + num(s.hi) + (s.hi_open ? ")" : "]");
+  if (lo) return (s.lo_open ? "> " : ">= ") + num(s.lo);
+  if (hi) return (s.hi_open ? "< " : "<= ") + num(s.hi);
+  return "any finite number";
+}
+
+void check_params(const std::vector<ParamSpec>& schema, ModelParams& p, const std::string& who) {
+  auto spec = [&](const std::string& key) -> const ParamSpec& {
+    for (const auto& c : schema)
+      if (key == c.key) return c;
+    throw ParamError(who, key, "is not a parameter of this model");
+  };
+  for (const auto& [key, v] : p.numbers) {
+    const ParamSpec& s = spec(key);
+    if (!s.words.empty()) throw ParamError(who, key, "must be " + range_text(s) + ", got " + num(v));
+    const bool ok = std::isfinite(v) && (s.lo_open ? v > s.lo : v >= s.lo) && (s.hi_open ? v < s.hi : v <= s.hi);
+    if (!ok) throw ParamError(who, key, "must be " + range_text(s) + ", got " + num(v));
+  }
+  for (const auto& [key, w] : p.words) {
+    const ParamSpec& s = spec(key);
+    if (s.words.empty()) throw ParamError(who, key, "must be a number " + range_text(s) + ", got '" + w + "'");
+    bool known = false;
+    for (const char* c : s.words) known = known || w == c;
+    if (!known) throw ParamError(who, key, "must be " + range_text(s) + ", got '" + w + "'");
+  }
+  for (const auto& s : schema) {
+    if (p.has(s.key)) continue;
+    if (!s.words.empty()) p.words[s.key] = s.words.front();
+    else if (s.fallback) p.numbers[s.key] = *s.fallback;
+    else throw ParamError(who, s.key, "(a number " + range_text(s) + ", " + s.units + ") is required", true);
+  }
+}
+
+}  // namespace sphlua
