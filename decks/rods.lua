@@ -98,3 +98,7 @@ sim:report("rebound_velocity_left", v_left)
 sim:report("rebound_velocity_right", v_right)
 sim:report("peak_interface_stress_MPa", peak_stress / 1e6)
 sim:report("energy_drift_max", max_drift)
+
+-- The picture of the run: the stress waves in the rods at four times.
+print("picture: tools/plot snapshot " .. sph.out_dir .. " --field sigma_xx --frames 4  ->  "
+      .. sph.out_dir .. "/rods_sigma_xx.png")
