@@ -10,13 +10,14 @@ Reads every text file `git ls-files` lists and reports, as FILE:LINE: WHAT,
   - a path into a shared folder outside the tree;
   - formulation.md, benchmarks.md or architecture.md named other than as a
     path under docs/, and any docs/NAME.md that is not in the tree.
+This file itself, which must name what it looks for, is not read.
 Exit 0 when nothing is found, 1 otherwise (77: not a git checkout, skipped)."""
 import os
 import re
 import subprocess
 import sys
 
-# Written so that this file does not match itself.
+SELF = "tests/docs/check_tree.py"
 WORDS = [
     (re.compile(r"\bsess" r"ions?\s+\d+", re.I), "work-log word (numbered session)"),
     (re.compile(r"\bthe\s+le" r"ad\b", re.I), "work-log word (the lead)"),
@@ -80,6 +81,8 @@ def main(argv):
         docs.add(p)
     problems = 0
     for rel in files:
+        if rel == SELF:
+            continue
         path = os.path.join(src, rel)
         if not os.path.isfile(path) or not is_text(path):
             continue
