@@ -24,7 +24,7 @@ if(SPHLUA_WERROR)
   add_compile_options(-Werror)
 endif()
 
-# Sanitizers and fuzzing (off by default, not in CI; see the README and the
+# Sanitizers and fuzzing (off by default, not in CI; see docs/testing.md and the
 # `asan` preset in CMakePresets.json). SPHLUA_SANITIZE: e.g. "address,undefined".
 set(SPHLUA_SANITIZE "" CACHE STRING "Build everything with -fsanitize=<this> (e.g. address,undefined)")
 option(SPHLUA_FUZZ "Build the libFuzzer targets (tests/fuzz; needs clang)" OFF)

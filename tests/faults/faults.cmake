@@ -1,4 +1,4 @@
-# Faults and bad runs (README "When things go wrong"): stability guards,
+# Faults and bad runs (docs/troubleshooting.md): stability guards,
 # checkpoint/restart after SIGKILL, output faults. The checks read HDF5 with
 # h5py, which Debian's /usr/bin/python3 has (python3-h5py).
 set(SPHLUA_H5PY_PYTHON /usr/bin/python3)

@@ -1,4 +1,4 @@
-# libFuzzer targets (SPHLUA_FUZZ=ON, clang). How to run them: README.md, "Fuzzing".
+# libFuzzer targets (SPHLUA_FUZZ=ON, clang). How to run them: docs/testing.md, "Sanitizers and fuzzing".
 add_executable(fuzz_deck fuzz_deck.cpp)
 target_link_libraries(fuzz_deck PRIVATE sphlua_lua)
 target_link_options(fuzz_deck PRIVATE -fsanitize=fuzzer)

@@ -10,7 +10,7 @@
 //   bit 1: fix up the header's size and checksum first, so that mutations
 //          reach the record parser instead of dying at the checksum
 //
-// Build and run (README "Fuzzing the restart reader"):
+// Build and run (docs/testing.md, "Fuzzing the restart reader"):
 //   cmake -S . -B build-fuzz -DSPHLUA_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang
 //   cmake --build build-fuzz -j2 --target fuzz_restart
 //   SPHLUA_FUZZ_SEEDS=/tmp/seeds ./build-fuzz/fuzz_restart -runs=1   # writes real checkpoints as seeds

@@ -60,7 +60,7 @@ sphlua_deck_check("deck: plate period and amplitude" "plate"
 
 # The same with the kernel-gradient correction of the velocity gradient: the
 # period error drops from +12.3 % to +3.1 % (and at dx = 2 mm from +8.7 % to
-# +3.6 %, README): the plate's bending lives in its surface fibres, where the
+# +3.6 %, docs/validation.md P2): the plate's bending lives in its surface fibres, where the
 # plain SPH gradient misses part of the strain rate.
 sphlua_deck_run("deck: plate (coarse) with the gradient correction" plate_gc ${PLATE} dx=0.004 periods=1.2 snapshots=2 gradient_correction=true)
 sphlua_deck_check("deck: plate gradient correction brings the period within 5 %" "plate;plate_gc"
@@ -71,7 +71,7 @@ sphlua_deck_check("deck: plate gradient correction brings the period within 5 %"
 # clamp (clamp=fixed holds the root L/4 instead of leaving it free between the
 # fixed layers, where it rotates through its kernel coupling: +4 % of period).
 # Measured -0.7 % (2.2 periods) and -0.67 % (1.1); at dx = 1 mm +2.4 %
-# (README). With either ingredient alone the error is +3.6 % / +4.5 %, so
+# (docs/validation.md P2). With either ingredient alone the error is +3.6 % / +4.5 %, so
 # the 3 % bound tells them apart. (At dx = 4 mm the rigid root's corner
 # hinges the plate: use clamp=fixed at dx <= 2 mm.)
 sphlua_deck_run("deck: plate, gradient correction and rigid clamp (dx 2 mm)" plate_gcf ${PLATE} dx=0.002 periods=1.1 snapshots=1 gradient_correction=true clamp=fixed)
@@ -93,7 +93,7 @@ sphlua_deck_check("deck: plate at dx 2 mm closer to the period than PySPH (+14 %
 # quarter less loss); the paper's form keeps 0.954 (its energy error, as on
 # the rings below), so the bound tells the forms apart. Without the gradient
 # correction the plate is too soft and no form helps (0.853 AV alone, 0.849
-# conservative, 0.751 paper: README).
+# conservative, 0.751 paper: docs/validation.md P2).
 foreach(c off conservative)
   if(c STREQUAL "off")
     set(corr correction=off)
@@ -137,7 +137,7 @@ sphlua_deck_check("deck: rings separate after the bounce, whole" "rings_as"
 
 # P5, coarse (dx = 0.8 mm, 2,080 particles, ~3,000 steps): the copper bar
 # comes to rest with a final length within 5 % of the literature's 21.4 mm
-# (measured 20.99 mm here; 21.03 mm at dx = 0.4 mm, see the README).
+# (measured 20.99 mm here; 21.03 mm at dx = 0.4 mm, docs/validation.md P5).
 set(TAYLOR3D ${PROJECT_SOURCE_DIR}/decks/taylor3d.lua)
 sphlua_deck_run("deck: taylor3d (coarse) runs to rest" taylor3d ${TAYLOR3D} dx=0.0008 snapshots=1)
 sphlua_deck_check("deck: taylor3d final length within 5 % of 21.4 mm" "taylor3d"
@@ -178,7 +178,7 @@ sphlua_deck_check("deck: rings, conservative correction keeps momentum and energ
 
 # P4 at the default (PySPH's) resolution, dx = 0.385 mm, AV + correction: the
 # bar comes to rest, and its final length and face width lie in a band from
-# the convergence study (README: L/L0 0.832, 0.810, 0.797 and face/W0 2.35,
+# the convergence study (docs/validation.md P4: L/L0 0.832, 0.810, 0.797 and face/W0 2.35,
 # 2.55, 2.58 at dx = 0.77, 0.385, 0.19 mm; Richardson's estimate of the limit
 # L/L0 = 0.78). AV alone gives 0.842 and 2.23 here (more of the kinetic
 # energy heats instead of deforming), outside the band; PySPH on the same
@@ -205,10 +205,10 @@ sphlua_deck_check("deck: taylor2d wall friction narrows the face" "taylor2d_coar
 # not a validation. The issue's criteria: the permanent tip deflection within
 # 30 % of the rigid-plastic 16.6 mm (measured 0.72 of it) and growing like
 # V0^2 from 5 to 10 m/s (measured ratio 4.2). At this resolution the elastic
-# cantilever is 2x too stiff (README, P6: half period 3.97 ms against the
+# cantilever is 2x too stiff (docs/validation.md P6: half period 3.97 ms against the
 # Euler-Bernoulli 5.67 ms) and AV off's deflection rests on particle-scale
 # stress noise; with AV on it keeps only 0.36 of the rigid-plastic value.
-# The validation is the dx = 1 mm row of the README against the elastic-plastic
+# The validation is the dx = 1 mm row of docs/validation.md P6 against the elastic-plastic
 # reference of tools/parkes_reference.py (18.4 mm at V0 = 10, 1.11 x
 # rigid-plastic; W(10)/W(5) = 5.5, not 4), too slow for CI (~20 min a run).
 # That reference is why "below rigid-plastic" is no longer asserted.

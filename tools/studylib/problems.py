@@ -163,7 +163,7 @@ PROBLEMS = [
     ),
     Problem(
         key="P5", deck="taylor3d.lua", title="P5 Taylor bar, 3-D copper",
-        res_param="dx", full=[0.0016, 0.0008], quick=[0.0016],  # 0.4 mm: 6.5 CPU min a run (README)
+        res_param="dx", full=[0.0016, 0.0008], quick=[0.0016],  # 0.4 mm: 6.5 CPU min a run (docs/validation.md)
         dx=lambda v, p: float(v),
         quantity="final_length_mm", reference=21.4,
         reference_text="literature band: final length 21.4 to 21.5 mm (21.4 used)",
