@@ -10,6 +10,7 @@ animated GIF with at least N frames."""
 import argparse
 import sys
 
+import numpy as np
 from PIL import Image
 
 
@@ -35,10 +36,11 @@ def main():
         print(f"FAIL {a.file}: {frames} frame(s), expected at least {a.min_frames}")
         ok = False
     im.seek(frames - 1)
-    colours = im.convert("RGB").getcolors(maxcolors=1 << 24)
-    n = len(colours)
+    rgb = np.asarray(im.convert("RGB"), dtype=np.uint32).reshape(-1, 3)
+    _, counts = np.unique((rgb[:, 0] << 16) | (rgb[:, 1] << 8) | rgb[:, 2], return_counts=True)
+    n = len(counts)
     # the most common colour is the background: the rest must cover some of the picture
-    drawn = 1.0 - max(c for c, _ in colours) / (im.size[0] * im.size[1])
+    drawn = 1.0 - counts.max() / len(rgb)
     if n < a.min_colours:
         print(f"FAIL {a.file}: {n} distinct colours, expected at least {a.min_colours}")
         ok = False

@@ -70,10 +70,10 @@ docs_plot("3-D slice, a tensor component" docs_t3d ${DOUT}/t3d_slice.png 600x900
 docs_plot("3-D projection" docs_t3d ${DOUT}/t3d_proj.png 700x700 60
   snapshot ${DOUT}/taylor3d --project --field v --normal x --png ${DOUT}/t3d_proj.png)
 
-add_test(NAME "plot: 2-D movie as a GIF" COMMAND ${PLOT} movie ${DOUT}/disc --field p --gif --size 400x300
+add_test(NAME "plot: 2-D movie as a GIF" COMMAND ${PLOT} movie ${DOUT}/disc --field p --gif --frames 6 --size 400x300
   --file ${DOUT}/disc.gif)
 add_test(NAME "plot: 2-D movie as a GIF, frames and content"
-  COMMAND ${PICTURE} ${DOUT}/disc.gif 400 300 --min-colours 20 --min-frames 5)
+  COMMAND ${PICTURE} ${DOUT}/disc.gif 400 300 --min-colours 20 --min-frames 6)
 set_tests_properties("plot: 2-D movie as a GIF" PROPERTIES FIXTURES_REQUIRED docs_disc FIXTURES_SETUP plot_gif)
 set_tests_properties("plot: 2-D movie as a GIF, frames and content" PROPERTIES FIXTURES_REQUIRED plot_gif)
 
@@ -83,3 +83,17 @@ set_tests_properties("plot: an unknown field is refused, naming the fields there
   FIXTURES_REQUIRED docs_disc WILL_FAIL FALSE PASS_REGULAR_EXPRESSION "no field 'epsp'.*eps_p")
 add_test(NAME "plot: --help" COMMAND ${PLOT} snapshot --help)
 set_tests_properties("plot: --help" PROPERTIES PASS_REGULAR_EXPRESSION "--frames")
+
+# An MP4 needs ffmpeg: with it, the movie is written; without it, tools/plot says so.
+find_program(SPHLUA_FFMPEG ffmpeg)
+if(SPHLUA_FFMPEG)
+  add_test(NAME "plot: 2-D movie as an MP4 (ffmpeg)"
+    COMMAND ${PLOT} movie ${DOUT}/disc --field p --mp4 --frames 4 --size 400x300 --file ${DOUT}/disc.mp4)
+  set_tests_properties("plot: 2-D movie as an MP4 (ffmpeg)" PROPERTIES
+    FIXTURES_REQUIRED docs_disc PASS_REGULAR_EXPRESSION "wrote .*disc.mp4")
+else()
+  add_test(NAME "plot: an MP4 without ffmpeg says what is missing"
+    COMMAND ${PLOT} movie ${DOUT}/disc --field p --mp4 --file ${DOUT}/disc.mp4)
+  set_tests_properties("plot: an MP4 without ffmpeg says what is missing" PROPERTIES
+    FIXTURES_REQUIRED docs_disc PASS_REGULAR_EXPRESSION "needs ffmpeg, which is not installed.*--gif")
+endif()
