@@ -76,12 +76,21 @@ std::string Engine<D>::describe() const {
   SceneDescription d;
   d.scene = &scene_;
   d.dim = D;
-  d.particles = static_cast<long>(P_.owned);
   d.fields = P_.fields;
-  for (std::size_t b = 0; b + 1 < body_begin_.size(); ++b) d.body_particles.push_back(static_cast<long>(body_begin_[b + 1] - body_begin_[b]));
+  bool sampled = false;
+  for (std::size_t b = 0; b + 1 < body_begin_.size(); ++b) {
+    const long held = static_cast<long>(body_begin_[b + 1] - body_begin_[b]);
+    const long count = scene_.bodies[b].count;
+    sampled = sampled || count >= 0;
+    d.body_particles.push_back(count >= 0 ? count : held);
+    d.particles += d.body_particles.back();
+  }
   for (const auto& p : pipe_.passes()) d.passes.push_back({p->stage(), p->name(), p->terms()});
   d.allocated = P_.allocated();
   d.notes = fx_.notes;
+  if (sampled)
+    d.notes.push_back("the bodies were counted, not filled (each holds one sample particle): the checks of "
+                      "particle positions (planes, the domain, bodies on top of each other) saw the samples only");
   return describe_scene(d);
 }
 
@@ -160,6 +169,7 @@ void Engine<D>::call_hooks() {
 template <int D>
 void Engine<D>::write_snapshot() {
   if (!writer_) return;
+  last_snapshot_step_ = step_;  // also if it fails: the output error ends the run
   const auto t0 = Clock::now();
   const SnapshotFields<D> f = snapshot_fields(P_, getters_, snapshot_field_names(P_, scene_.output.fields));
   try {
@@ -174,7 +184,14 @@ void Engine<D>::write_snapshot() {
 
 template <int D>
 RunStats Engine<D>::run() {
-  const auto t0 = Clock::now();
+  run_t0_ = Clock::now();
+  timing_ = true;
+  run_wall_ = -1;
+  // The wall time stops where the run does, however it ends.
+  struct StopClock {
+    Engine& e;
+    ~StopClock() { e.run_wall_ = seconds_since(e.run_t0_); }
+  } stop_clock{*this};
   ProgressLine progress(scene_.output.progress);
   start();
   std::string reason;
@@ -183,18 +200,26 @@ RunStats Engine<D>::run() {
       if (!stop_reason_.empty()) { reason = stop_reason_; break; }
       if (scene_.t_end > 0 && t_ >= scene_.t_end * (1 - 1e-12)) { reason = "t_end"; break; }
       if (scene_.max_steps > 0 && step_ >= scene_.max_steps) { reason = scene_.max_steps_reason; break; }
+      if (interrupted()) {
+        finish_interrupted();
+        reason = "interrupted";
+        break;
+      }
       one_step();
-      progress.update(t_, scene_.t_end, step_, dt_, seconds_since(t0));
+      progress.update(t_, scene_.t_end, step_, dt_, seconds_since(run_t0_));
     }
   } catch (const RunError&) {
     progress.finish();
     // Keep what the failed run shows: its last state as a final snapshot, the series so far.
-    try { write_snapshot(); if (writer_) { writer_->write_series(series_); writer_->close(); } } catch (...) {}
+    try {
+      if (last_snapshot_step_ != step_) write_snapshot();
+      if (writer_) { writer_->write_series(series_); writer_->close(); }
+    } catch (...) {}
     throw;
   }
   progress.finish();
   const auto t_out = Clock::now();
-  if (scene_.output.snapshot_every <= 0 || t_ > 0) write_snapshot();
+  if ((scene_.output.snapshot_every <= 0 || t_ > 0) && last_snapshot_step_ != step_) write_snapshot();
   if (writer_) {
     try {
       writer_->write_series(series_);
@@ -205,17 +230,42 @@ RunStats Engine<D>::run() {
     }
   }
   add_time("output", seconds_since(t_out));
+  run_wall_ = seconds_since(run_t0_);
+  last_reason_ = reason;
+  return stats();
+}
 
+// SIGINT or SIGTERM: the step in progress has ended. A checkpoint needs the
+// neighbour list rebuilt in its step (maybe_checkpoint), so a run that
+// writes checkpoints takes one more step and writes one there; run() then
+// writes the final snapshot and the series as at any end.
+template <int D>
+void Engine<D>::finish_interrupted() {
+  if (checkpoint_.every <= 0 && checkpoint_.every_wall <= 0) return;
+  if (!checkpoint_pending_) {
+    checkpoint_pending_ = true;
+    pairs_.force_rebuild = true;
+  }
+  one_step();  // its maybe_checkpoint() writes the pending checkpoint
+}
+
+template <int D>
+RunStats Engine<D>::stats() const {
   RunStats s;
-  s.wall_time_s = seconds_since(t0);
+  s.wall_time_s = run_wall_ >= 0 ? run_wall_ : timing_ ? seconds_since(run_t0_) : 0.0;
   s.steps = step_;
+  s.first_step = first_step_;
+  s.steps_run = step_ - first_step_;
   s.particles = static_cast<long>(P_.owned);
-  s.particle_steps_per_second = s.wall_time_s > 0 ? double(step_) * double(P_.owned) / s.wall_time_s : 0;
-  s.pair_interactions_per_second = s.wall_time_s > 0 ? double(pair_evaluations_) / s.wall_time_s : 0;
+  s.particle_steps_per_second = s.wall_time_s > 0 ? double(s.steps_run) * double(P_.owned) / s.wall_time_s : 0;
+  s.pair_interactions_per_second =
+      s.wall_time_s > 0 ? double(pair_evaluations_ - first_pair_evaluations_) / s.wall_time_s : 0;
   s.t_final = t_;
-  s.stop_reason = reason;
+  s.stop_reason = run_wall_ >= 0 ? last_reason_ : std::string();
   s.threads = threads();
   s.neighbour_rebuilds = pairs_.rebuilds();
+  s.cumulative_neighbour_rebuilds = rebuilds_before_ + pairs_.rebuilds();
+  s.cumulative_wall_time_s = wall_before_ + s.wall_time_s;
   s.pass_time_s = pipe_.times();
   for (const auto& [k, v] : extra_time_) s.pass_time_s[k] += v;
   double accounted = 0;

@@ -40,6 +40,8 @@ class Engine final : public Simulation, private StepView {
   std::vector<std::string> fields() const override { return P_.allocated(); }
   void add_hook(long every, StepHook hook) override;
   RunStats run() override;
+  RunStats stats() const override;
+  void set_interrupt(const std::atomic<int>* flag) override { interrupt_ = flag; }
   void advance(long n) override;
   void set_checkpoints(CheckpointPolicy policy) override;
   std::string restore(const std::string& path, const CheckpointIdentity& id) override;
@@ -67,6 +69,8 @@ class Engine final : public Simulation, private StepView {
 
   void start();
   void one_step();
+  bool interrupted() const { return interrupt_ && interrupt_->load(std::memory_order_relaxed) != 0; }
+  void finish_interrupted();
   void check_state() const;
   std::string who(std::size_t i) const;  // "particle k of body 'name'"
   // Checkpoints (api/engine_checkpoint.hpp): the whole state between two steps.
@@ -113,6 +117,19 @@ class Engine final : public Simulation, private StepView {
   long pair_evaluations_ = 0;
   bool started_ = false;
   std::string stop_reason_;
+  long last_snapshot_step_ = -1;  // the step of the newest snapshot (the final one is not written twice)
+  const std::atomic<int>* interrupt_ = nullptr;
+
+  // This process's share of the run (a restart continues from a checkpoint):
+  // where it started, and the checkpoint's cumulative counters.
+  long first_step_ = 0;
+  long first_pair_evaluations_ = 0;
+  long rebuilds_before_ = 0;
+  double wall_before_ = 0;
+  std::chrono::steady_clock::time_point run_t0_;
+  bool timing_ = false;     // run() has started its clock
+  double run_wall_ = -1;    // >= 0: the wall time of the ended run()
+  std::string last_reason_;
 
   Guards<D> guards_;  // set at start
 

@@ -170,6 +170,9 @@ void Engine<D>::save_state(CheckpointWriter& w) const {
   w.value("next_snapshot", next_snapshot_);
   w.value("next_checkpoint", next_checkpoint_);
   w.value<std::int64_t>("pair_evaluations", pair_evaluations_);
+  // Cumulative counters, for the summary of the run that continues (optional on reading).
+  w.value<std::int64_t>("stats.neighbour_rebuilds", rebuilds_before_ + pairs_.rebuilds());
+  w.value("stats.wall_time_s", wall_before_ + (timing_ ? seconds_since(run_t0_) : 0.0));
   w.text("stop_reason", stop_reason_);
   w.value("guard.max_speed", guards_.max_speed());
   ckpt::put(w, "guard.domain", std::vector<Vec>{guards_.domain_lo(), guards_.domain_hi()});
@@ -212,6 +215,7 @@ void Engine<D>::save_state(CheckpointWriter& w) const {
   if (writer_) {
     const SnapshotIndex idx = writer_->index();
     w.value<std::int64_t>("out.next_seq", idx.next_seq);
+    w.value<std::int64_t>("out.last_step", last_snapshot_step_);
     w.value<std::int64_t>("out.count", static_cast<std::int64_t>(idx.entries.size()));
     for (std::size_t e = 0; e < idx.entries.size(); ++e) {
       const auto& s = idx.entries[e];
@@ -251,34 +255,46 @@ std::string Engine<D>::restore(const std::string& path, const CheckpointIdentity
     ckpt::mismatch(path, "a scene of " + std::to_string(n) + " particles (this one has " + std::to_string(P_.owned) + ")");
   load_state(r);
   started_ = true;
+  first_step_ = step_;
+  first_pair_evaluations_ = pair_evaluations_;
+  rebuilds_before_ = r.has("stats.neighbour_rebuilds") ? static_cast<long>(r.value<std::int64_t>("stats.neighbour_rebuilds")) : 0;
+  wall_before_ = r.has("stats.wall_time_s") ? r.value<double>("stats.wall_time_s") : 0.0;
+  if (!(wall_before_ >= 0) || rebuilds_before_ < 0) r.corrupt("bad cumulative counters");
   if (!scene_.output.dir.empty()) {
-    try {
-      writer_ = std::make_unique<SnapshotWriter>(scene_.output.dir, scene_.output.name, D, [&] {
-        SnapshotIndex idx;
-        if (!r.has("out.next_seq")) return idx;
-        idx.next_seq = static_cast<long>(r.value<std::int64_t>("out.next_seq"));
-        const auto count = r.value<std::int64_t>("out.count");
-        if (count < 0 || count > idx.next_seq) r.corrupt("bad snapshot count");
-        for (std::int64_t e = 0; e < count; ++e) {
-          const std::string key = "out." + std::to_string(e);
-          XdmfSnapshot s;
-          s.group = r.text(key + ".group");
-          if (s.group.size() < 6 || s.group.find_first_not_of("0123456789") != std::string::npos)
-            r.corrupt("bad snapshot name '" + s.group + "'");
-          s.time = r.value<double>(key + ".time");
-          s.particles = static_cast<long>(r.value<std::int64_t>(key + ".particles"));
-          for (const auto& [f, c] : ckpt::lines_in_order(r.text(key + ".fields"))) {
-            const int comps = std::atoi(c.c_str());
-            if (f.empty() || f.find('/') != std::string::npos || comps < 1 || comps > 9) r.corrupt("bad snapshot field '" + f + "'");
-            s.fields.push_back({f, comps});
-          }
-          idx.entries.push_back(std::move(s));
+    SnapshotIndex idx;
+    if (r.has("out.next_seq")) {
+      idx.next_seq = static_cast<long>(r.value<std::int64_t>("out.next_seq"));
+      const auto count = r.value<std::int64_t>("out.count");
+      if (count < 0 || count > idx.next_seq) r.corrupt("bad snapshot count");
+      for (std::int64_t e = 0; e < count; ++e) {
+        const std::string key = "out." + std::to_string(e);
+        XdmfSnapshot s;
+        s.group = r.text(key + ".group");
+        if (s.group.size() < 6 || s.group.find_first_not_of("0123456789") != std::string::npos)
+          r.corrupt("bad snapshot name '" + s.group + "'");
+        s.time = r.value<double>(key + ".time");
+        s.particles = static_cast<long>(r.value<std::int64_t>(key + ".particles"));
+        for (const auto& [f, c] : ckpt::lines_in_order(r.text(key + ".fields"))) {
+          const int comps = std::atoi(c.c_str());
+          if (f.empty() || f.find('/') != std::string::npos || comps < 1 || comps > 9) r.corrupt("bad snapshot field '" + f + "'");
+          s.fields.push_back({f, comps});
         }
-        idx.series = series_;
-        return idx;
-      }());
+        idx.entries.push_back(std::move(s));
+      }
+      if (r.has("out.last_step")) last_snapshot_step_ = static_cast<long>(r.value<std::int64_t>("out.last_step"));
+    }
+    idx.series = series_;
+    // The index and the XDMF are rewritten from the checkpoint; the snapshot
+    // files they link to must be the ones the checkpointed run wrote, or
+    // the continued output would point at files that are not there.
+    if (const std::string problem = check_snapshot_files(scene_.output.dir, scene_.output.name, idx.entries); !problem.empty())
+      throw CheckpointError(CheckpointError::Kind::Output,
+                            "checkpoint " + path + " continues the output of simulation '" + scene_.output.name +
+                                "' in " + scene_.output.dir + ", but " + problem +
+                                ": a restart must write where the run it continues wrote");
+    try {
+      writer_ = std::make_unique<SnapshotWriter>(scene_.output.dir, scene_.output.name, D, std::move(idx));
     } catch (const std::runtime_error& e) {
-      if (dynamic_cast<const CheckpointError*>(&e)) throw;
       throw OutputError(e.what());
     }
   }

@@ -1,5 +1,6 @@
 // The only surface the Lua layer and the tests see of the engine.
 #pragma once
+#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -95,16 +96,24 @@ struct Series {
   std::vector<double> value;
 };
 
+// What a run did. Throughput and counters are this process's own: a run
+// continued from a checkpoint counts the steps it ran itself, not those
+// before the checkpoint; the cumulative_ figures add those (as far as the
+// checkpoint knows them).
 struct RunStats {
   double wall_time_s = 0;
-  long steps = 0;
+  long steps = 0;                           // the step reached (counted from the run's start, through restarts)
+  long steps_run = 0;                       // steps this process ran: steps - first_step
+  long first_step = 0;                      // the checkpoint's step after a restart, else 0
   long particles = 0;
-  double particle_steps_per_second = 0;
+  double particle_steps_per_second = 0;     // steps_run x particles / wall_time_s
   double pair_interactions_per_second = 0;
   double t_final = 0;
-  std::string stop_reason;                  // "t_end", "max_steps" ("steps" under --steps), or a hook's reason
+  std::string stop_reason;                  // "t_end", "max_steps" ("steps" under --steps), "interrupted", or a hook's reason
   int threads = 1;                          // engine threads of the run
   long neighbour_rebuilds = 0;              // Verlet candidate rebuilds (the skin's trade: fewer, longer lists)
+  long cumulative_neighbour_rebuilds = 0;   // since step 0: the checkpoint's count plus this process's
+  double cumulative_wall_time_s = 0;        // the wall time up to the checkpoint plus this process's
   std::map<std::string, double> pass_time_s;
 };
 
@@ -126,6 +135,15 @@ class Simulation {
   virtual void add_hook(long every, StepHook hook) = 0;
   // Runs to t_end, max_steps, or a hook's stop. Throws RunError on a numerical failure.
   virtual RunStats run() = 0;
+  // The figures of the run so far (after run() returned or threw: where it
+  // ended; stop_reason is left empty).
+  virtual RunStats stats() const = 0;
+  // A flag set asynchronously (a signal handler) to stop the run: run()
+  // checks it between steps, finishes the step in progress, writes a
+  // checkpoint if the run writes checkpoints (one more step: a checkpoint
+  // needs the neighbour list rebuilt that step), the final snapshot and the
+  // series, and returns with stop_reason "interrupted". nullptr: none.
+  virtual void set_interrupt(const std::atomic<int>* flag) = 0;
   // Advances exactly n steps (tests).
   virtual void advance(long n) = 0;
 
@@ -145,5 +163,14 @@ class Simulation {
 };
 
 const char* version();
+
+// Heap the engine holds per particle at its peak (fields, pair list and
+// scratch; measured by tests/unit/test_memory.cpp, which checks that this
+// stays an upper estimate), for a scene of `dim` with smoothing length hdx
+// dx and the Verlet skin `skin`: the part the pair list takes grows as the
+// neighbour count, (hdx (1 + skin))^dim. Strength, AV and the correction
+// included, the predictor-corrector's copies too: an estimate for refusing
+// a scene before it is filled, not an accounting.
+double bytes_per_particle(int dim, double hdx, double skin);
 
 }  // namespace sphlua

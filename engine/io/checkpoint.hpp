@@ -28,9 +28,11 @@ namespace sphlua {
 inline constexpr std::uint32_t kCheckpointFormat = 2;
 
 // What refused a checkpoint: Mismatch = a valid checkpoint of another deck,
-// parameter set, version or scene; Corrupt = not a readable checkpoint.
+// parameter set, version or scene; Corrupt = not a readable checkpoint;
+// Output = the output it continues is not where the restart writes (its
+// snapshots are missing or are another run's).
 struct CheckpointError : std::runtime_error {
-  enum class Kind { Mismatch, Corrupt };
+  enum class Kind { Mismatch, Corrupt, Output };
   CheckpointError(Kind k, const std::string& what) : std::runtime_error(what), kind(k) {}
   Kind kind;
 };

@@ -73,8 +73,11 @@ class H5Ops {
     return id;
   }
 
+  // No time stamps on any object (the same content gives the same bytes).
   H5Handle group(hid_t parent, const std::string& name, const std::string& where) const {
-    return {check_id(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+    H5Handle gcpl(check_id(H5Pcreate(H5P_GROUP_CREATE), "cannot create group properties"), H5Pclose);
+    check(H5Pset_obj_track_times(gcpl.get(), 0), "cannot switch time stamps off");
+    return {check_id(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT),
                      "cannot create group " + where),
             H5Gclose};
   }
@@ -105,7 +108,9 @@ class H5Ops {
     const hsize_t dims[2] = {rows, cols};
     H5Handle space(check_id(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), "cannot create dataspace for " + where),
                    H5Sclose);
-    H5Handle ds(check_id(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+    H5Handle dcpl(check_id(H5Pcreate(H5P_DATASET_CREATE), "cannot create dataset properties"), H5Pclose);
+    check(H5Pset_obj_track_times(dcpl.get(), 0), "cannot switch time stamps off");
+    H5Handle ds(check_id(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(),
                                     H5P_DEFAULT),
                          "cannot create dataset " + where),
                 H5Dclose);
@@ -279,6 +284,55 @@ bool snapshot_file_name(const std::string& name, long& seq) {
 }
 
 }  // namespace
+
+std::string check_snapshot_files(const std::string& dir, const std::string& name,
+                                 const std::vector<XdmfSnapshot>& entries) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const std::filesystem::path folder = std::filesystem::path(dir) / (name + "_snapshots");
+  std::size_t missing = 0;
+  std::string first_missing, different;
+  for (const auto& e : entries) {
+    const std::string path = (folder / (e.group + ".h5")).string();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+      if (missing++ == 0) first_missing = path;
+      continue;
+    }
+    if (!different.empty()) continue;
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) {
+      different = "snapshot " + path + " is not a readable HDF5 file";
+      continue;
+    }
+    H5Handle file(f, H5Fclose);
+    auto read = [&](const char* attr, hid_t type, void* out) {
+      if (H5Aexists(f, attr) <= 0) return false;
+      H5Handle a(H5Aopen(f, attr, H5P_DEFAULT), H5Aclose);
+      return a.get() >= 0 && H5Aread(a.get(), type, out) >= 0;
+    };
+    double time = 0;
+    long long particles = 0;
+    if (!read("time", H5T_NATIVE_DOUBLE, &time) || !read("particles", H5T_NATIVE_LLONG, &particles)) {
+      different = "snapshot " + path + " has no time or particle count: it is not a sphlua snapshot";
+      continue;
+    }
+    if (time != e.time || particles != e.particles) {
+      different = fmt::format("snapshot {} holds t = {:g} s and {} particles where the checkpoint lists t = {:g} s and "
+                              "{} particles (another run wrote it)",
+                              path, time, particles, e.time, e.particles);
+      continue;
+    }
+    for (const auto& fld : e.fields)
+      if (H5Lexists(f, fld.name.c_str(), H5P_DEFAULT) <= 0) {
+        different = "snapshot " + path + " has no field '" + fld.name + "' (another run wrote it)";
+        break;
+      }
+  }
+  if (missing > 0)
+    return fmt::format("{} of the {} snapshots it lists are missing (the first: {})", missing, entries.size(),
+                       first_missing);
+  return different;
+}
 
 SnapshotWriter::SnapshotWriter(std::string dir, std::string name, int dim) : SnapshotWriter(dir, name, dim, {}) {}
 

@@ -46,6 +46,13 @@ struct SnapshotIndex {
   std::map<std::string, Series> series;
 };
 
+// "" when <dir>/<name>_snapshots holds each snapshot `entries` lists, with
+// the time, the particle count and the fields it records; else what is
+// wrong ("3 of the 10 snapshots it lists are missing (the first: ...)"),
+// for a restart to refuse output it would not continue.
+std::string check_snapshot_files(const std::string& dir, const std::string& name,
+                                 const std::vector<XdmfSnapshot>& entries);
+
 class SnapshotWriter {
  public:
   // Creates `dir` (and parents) if needed and starts an empty index in

@@ -86,6 +86,7 @@ class Pipeline {
   }
   const std::vector<std::unique_ptr<Pass<D>>>& passes() const { return passes_; }
   std::map<std::string, double>& times() { return time_; }
+  const std::map<std::string, double>& times() const { return time_; }
 
  private:
   std::vector<std::unique_ptr<Pass<D>>> passes_;

@@ -59,6 +59,7 @@ TEST_CASE("checkpoint: a restored run continues bitwise as the uninterrupted one
   REQUIRE(fs::exists(ckpt(a.path, m)));
   CHECK(slurp(ckpt(a.path, k)) != slurp(ckpt(a.path, m)));  // the state does change
 
+  sphlua::test::copy_snapshots(a.path, b.path, "busy");  // the output the checkpoint continues
   auto resumed = Simulation::create(busy_scene(b.path.string()));
   resumed->set_checkpoints(every_step());
   resumed->restore(ckpt(a.path, k).string(), {"deckhash", "v0=300\n"});

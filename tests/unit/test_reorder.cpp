@@ -232,6 +232,7 @@ TEST_CASE("reorder: a restart across reorders continues bitwise, ids included", 
     CHECK(run->state().values("id") != id_k);  // reorders between k and m
   }
   REQUIRE(fs::exists(ckpt(a.path, k)));
+  sphlua::test::copy_snapshots(a.path, b.path, "busy");  // the output the checkpoint continues
   auto resumed = Simulation::create(scene(b.path));
   resumed->set_checkpoints(p);
   resumed->restore(ckpt(a.path, k).string(), p.id);

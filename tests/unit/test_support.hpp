@@ -32,6 +32,13 @@ struct TempDir {
   TempDir& operator=(const TempDir&) = delete;
 };
 
+// The snapshots a run wrote to `from`, copied to `to`: a restart into
+// `to` continues them (a restart refuses output whose snapshots are missing).
+inline void copy_snapshots(const std::filesystem::path& from, const std::filesystem::path& to, const std::string& name) {
+  std::filesystem::copy(from / (name + "_snapshots"), to / (name + "_snapshots"),
+                        std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing);
+}
+
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;
