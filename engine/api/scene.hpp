@@ -127,6 +127,9 @@ struct BodySpec {
   std::vector<Vec3> x;           // particle positions (components beyond dim are 0)
   std::vector<Vec3> v;           // initial velocities, same length as x
   bool fixed = false;            // prescribed motion: velocity stays v, not integrated
+  // >= 0: x and v hold a sample of the body (its first site), and the body
+  // has `count` particles (--dry-run describes a scene without filling it).
+  long count = -1;
 };
 
 struct OutputSpec {
@@ -151,6 +154,10 @@ struct GuardSpec {
   Vec3 domain_min{0, 0, 0}, domain_max{0, 0, 0};
   double max_speed = 0.0;     // 0: 100 x max(largest initial speed, largest initial sound speed)
   double dt_collapse = 1e-6;  // the run stops when dt < dt_collapse x the first dt
+  // The run stops when reaching t_end from the current dt would take more
+  // steps than this (a runaway sound speed or velocity: K = 1e30 gives dt =
+  // 3e-18 s). 1e8 steps is far beyond any run this engine does in a day.
+  double max_projected_steps = 1e8;
 };
 
 // The out-of-plane state of a 2-D scene: plane strain (eps_zz = 0, S_zz an

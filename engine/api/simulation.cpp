@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "api/engine.hpp"
+#include "geometry/coincident.hpp"
 #include "materials/eos.hpp"
 #include "pipeline/compiled_effects.hpp"
 
@@ -121,6 +122,20 @@ void validate(const SceneSpec& s) {
     require(std::isfinite(b.dx) && b.dx > 0, "dx", who + "dx must be > 0");
     require(!b.x.empty(), "shape", who + "the shape holds no particle at this dx");
     require(b.v.size() == b.x.size(), "velocity", who + "one velocity per particle");
+    // A speed whose square overflows leaves the time step no finite limit
+    // (dt = h / |v| = 0): refused here, naming the body, not diagnosed at
+    // step 0 as a time step that nothing limits.
+    for (std::size_t i = 0; i < b.v.size(); ++i) {
+      double v2 = 0;
+      for (int d = 0; d < 3; ++d) v2 += b.v[i][d] * b.v[i][d];
+      if (!std::isfinite(v2)) {
+        char text[160];
+        std::snprintf(text, sizeof text, "(%g, %g, %g)", b.v[i][0], b.v[i][1], b.v[i][2]);
+        require(false, "velocity",
+                who + "the initial velocity of particle " + std::to_string(i) + ", " + text +
+                    " m/s, is not physical: its square is not a finite number (speeds must stay far below 1e154 m/s)");
+      }
+    }
     // A particle on (or behind) a mirror plane coincides with its own ghost
     // image: W(0) in its density from the first step, and a wall row that
     // the plane holds within microns of itself (measured: the effects bench
@@ -155,7 +170,22 @@ void validate(const SceneSpec& s) {
                   who + "particle " + std::to_string(i) + " starts outside the domain (component " + std::to_string(d + 1) +
                       " = " + std::to_string(b.x[i][d]) + ")");
   }
+  if (const auto c = find_coincident(s.bodies, s.dim)) {
+    const auto& a = s.bodies[c->body_a];
+    const auto& b = s.bodies[c->body_b];
+    char at[128];
+    int len = std::snprintf(at, sizeof at, "(%g", c->where[0]);
+    for (int d = 1; d < s.dim && len > 0 && len < static_cast<int>(sizeof at); ++d)
+      len += std::snprintf(at + len, sizeof at - static_cast<std::size_t>(len), ", %g", c->where[d]);
+    if (len > 0 && len < static_cast<int>(sizeof at)) std::snprintf(at + len, sizeof at - static_cast<std::size_t>(len), ")");
+    require(false, "shape",
+            "body '" + b.name + "': " + std::to_string(c->count) + " particle(s) coincide with particles of body '" + a.name +
+                "' (closer than 1 % of the smaller spacing; the first, particle " + std::to_string(c->particle_b) +
+                ", at x = " + at +
+                "): the two bodies overlap. Move one of them, or make them one body (sph.union) if they are one piece");
+  }
   require(std::isfinite(s.guards.max_speed) && s.guards.max_speed >= 0, "max_speed", "max_speed must be > 0");
+  require(s.guards.max_projected_steps > 0, "max_projected_steps", "max_projected_steps must be > 0");
   require(s.guards.dt_collapse > 0 && s.guards.dt_collapse < 1, "dt_collapse", "dt_collapse must be in (0, 1)");
 }
 

@@ -1,6 +1,7 @@
 // The stability guards of a run: a particle field that is not finite or a
 // density that is not positive, a particle outside the domain or faster
-// than max_speed, a time step that is not positive or has collapsed. Each
+// than max_speed, a time step that is not positive or has collapsed, or one
+// that would need more than max_projected_steps steps to t_end. Each
 // stops the run with a RunError naming the step, the particle (by body),
 // the field and the value: where the run is failing, not where it ends up.
 #pragma once
@@ -11,6 +12,7 @@
 
 #include "api/simulation.hpp"
 #include "diagnostics/state_scan.hpp"
+#include "integrators/time_step.hpp"
 #include "parallel/pair_loop.hpp"
 #include "particles/field_visit.hpp"
 
@@ -70,7 +72,13 @@ class Guards {
     if (!(dt > 0) || !std::isfinite(dt)) {
       std::ostringstream o;
       o << "numerical failure at step " << step << ", t = " << t << ": the time step is not a positive number (dt = "
-        << dt << "): no sound speed, velocity or acceleration limits it";
+        << dt << "): ";
+      const TimeStepLimit lim = time_step_limit(scene, P);
+      if (lim.term == TimeStepLimit::Term::None || std::isinf(dt))
+        o << "no sound speed, velocity or acceleration limits it (every particle at rest, in a material without a "
+             "sound speed)";
+      else
+        o << "it is set by " << limit_text(scene, P, lim, who) << "; " << limit_hint(scene, P, lim);
       throw RunError(o.str());
     }
     if (dt_first_ > 0 && dt < scene.guards.dt_collapse * dt_first_) {
@@ -88,6 +96,64 @@ class Guards {
       for (int d = 0; d < D; ++d) o << (d ? ", " : "") << P.x[worst][d];
       o << ")";
       throw RunError(o.str());
+    }
+    // Projected cost: a time step that would take more steps to t_end than
+    // any run can afford. The collapse guard above cannot see a step that is
+    // absurd from the first one on (K = 1e30: dt = 3e-18 s).
+    const double remaining = scene.t_end > 0 ? (scene.t_end - t) / dt : 0.0;
+    if (scene.guards.max_projected_steps > 0 && remaining > scene.guards.max_projected_steps) {
+      const TimeStepLimit lim = time_step_limit(scene, P);
+      std::ostringstream o;
+      o.precision(3);
+      o << "projected cost at step " << step << ", t = " << t << ": dt = " << dt << " s needs " << remaining
+        << " more steps to reach t_end = " << scene.t_end << " s, above max_projected_steps = "
+        << scene.guards.max_projected_steps << ". The time step is set by " << limit_text(scene, P, lim, who) << "; "
+        << limit_hint(scene, P, lim)
+        << ". If the run is meant to take that many steps, raise the limit: sph.simulation{ max_projected_steps = N }";
+      throw RunError(o.str());
+    }
+  }
+
+  // "the sound speed c = 1.9e13 m/s of particle 3 of body 'bar' (material 'hard', h = 3.2e-4 m)"
+  static std::string limit_text(const SceneSpec& scene, const Particles<D>& P, const TimeStepLimit& lim, const Namer& who) {
+    using Term = TimeStepLimit::Term;
+    std::ostringstream o;
+    o.precision(3);
+    if (lim.term == Term::Fixed) {
+      o << "the deck: a fixed dt = " << scene.dt << " s (sph.simulation{ dt = ... })";
+      return o.str();
+    }
+    const std::size_t i = lim.particle;
+    switch (lim.term) {
+      case Term::SoundSpeed: o << "the sound speed c = " << lim.value << " m/s"; break;
+      case Term::Speed: o << "the speed |v| = " << lim.value << " m/s"; break;
+      case Term::Viscosity: o << "the artificial viscosity's compression term 1.2 beta mu_max = " << lim.value << " m/s"; break;
+      case Term::Acceleration: o << "the acceleration |a| = " << lim.value << " m/s^2 (dt = 0.25 sqrt(h / |a|))"; break;
+      default: break;
+    }
+    if (lim.overflow) {
+      o << " (not a finite number: v = (";
+      for (int d = 0; d < D; ++d) o << (d ? ", " : "") << P.v[i][d];
+      o << "), c = " << P.c[i] << ")";
+    }
+    o << " of " << who(i) << " (material '" << scene.materials[static_cast<std::size_t>(P.material[i])].name
+      << "', h = " << P.h[i] << " m)";
+    return o.str();
+  }
+
+  // What to check, by the term that sets dt.
+  static std::string limit_hint(const SceneSpec& scene, const Particles<D>& P, const TimeStepLimit& lim) {
+    using Term = TimeStepLimit::Term;
+    const std::size_t i = lim.particle;
+    const std::string material = lim.term == Term::Fixed ? std::string() : scene.materials[static_cast<std::size_t>(P.material[i])].name;
+    const std::string body = lim.term == Term::Fixed ? std::string() : scene.bodies[static_cast<std::size_t>(P.body[i])].name;
+    switch (lim.term) {
+      case Term::Fixed: return "choose a larger dt or leave it unset (the CFL step)";
+      case Term::SoundSpeed: return "check the EOS parameters of material '" + material + "' (its sound speed comes from them)";
+      case Term::Speed: return "check the velocity of body '" + body + "' (and what accelerates it)";
+      case Term::Viscosity: return "check the viscosity's beta and what compresses body '" + body + "' this fast";
+      case Term::Acceleration: return "a force this large on body '" + body + "' is not physical (gravity, a contact, a pressure)";
+      default: return "";
     }
   }
 

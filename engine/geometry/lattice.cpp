@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <utility>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -38,23 +39,22 @@ constexpr double kMaxSites = 4.0e9;     // refuse fills that would take minutes 
 
 double nudged(double p, double dx) { return p + std::max(kTol * dx, kRelRoundoff * std::abs(p)); }
 
-}  // namespace
 
-std::vector<Vec3> lattice_fill(const Shape& shape, int dim, double dx) {
-  return lattice_fill(shape, dim, dx, shape.bounds().lo);
-}
+struct SiteRange {
+  long k_lo[3] = {0, 0, 0};
+  long k_hi[3] = {0, 0, 0};  // inclusive
+  double sites = 1;
+};
 
-std::vector<Vec3> lattice_fill(const Shape& shape, int dim, double dx, const Vec3& origin) {
+// The lattice indices the fill tests, within the shape's bounds plus one layer.
+SiteRange site_range(const Shape& shape, int dim, double dx, const Vec3& origin) {
   if (dim < 1 || dim > 3)
     throw std::invalid_argument("lattice_fill: dim must be 1, 2 or 3 (got " + std::to_string(dim) + ")");
   if (!(dx > 0) || !std::isfinite(dx))
     throw std::invalid_argument("lattice_fill: dx must be > 0 (got " + std::to_string(dx) + ")");
-
   static const char* const axis[3] = {"x", "y", "z"};
   const Bounds b = shape.bounds();
-  long k_lo[3] = {0, 0, 0};
-  long k_hi[3] = {0, 0, 0};  // inclusive
-  double sites = 1;
+  SiteRange r;
   for (int i = 0; i < dim; ++i) {
     if (!std::isfinite(origin[i]))
       throw std::invalid_argument(std::string("lattice_fill: origin ") + axis[i] + " must be finite");
@@ -67,35 +67,65 @@ std::vector<Vec3> lattice_fill(const Shape& shape, int dim, double dx, const Vec
     // Sites with lo <= o + (k+1/2)dx <= hi, plus one on each side.
     const double a = std::ceil((b.lo[i] - origin[i]) / dx - 0.5) - 1;
     const double c = std::floor((b.hi[i] - origin[i]) / dx - 0.5) + 1;
-    sites *= std::max(0.0, c - a + 1);
-    if (sites > kMaxSites)
-      throw std::invalid_argument("lattice_fill: dx = " + std::to_string(dx) +
-                                  " gives more than 4e9 lattice sites over the shape's bounds (check dx)");
-    k_lo[i] = static_cast<long>(a);
-    k_hi[i] = static_cast<long>(c);
+    r.sites *= std::max(0.0, c - a + 1);
+    if (!(std::abs(a) < 1e18 && std::abs(c) < 1e18)) r.sites = std::numeric_limits<double>::infinity();
+    if (std::isinf(r.sites)) return r;  // the estimate is all a caller may ask of it
+    r.k_lo[i] = static_cast<long>(a);
+    r.k_hi[i] = static_cast<long>(c);
   }
+  return r;
+}
 
-  std::vector<Vec3> out;
+template <class Site>
+void visit_sites(const Shape& shape, int dim, double dx, const Vec3& origin, Site&& site) {
+  const SiteRange r = site_range(shape, dim, dx, origin);
+  if (r.sites > kMaxSites)
+    throw std::invalid_argument("lattice_fill: dx = " + std::to_string(dx) +
+                                " gives more than 4e9 lattice sites over the shape's bounds (check dx)");
   Vec3 p{0, 0, 0};
   Vec3 q{0, 0, 0};
-  for (long kz = k_lo[2]; kz <= k_hi[2]; ++kz) {
+  for (long kz = r.k_lo[2]; kz <= r.k_hi[2]; ++kz) {
     if (dim > 2) {
       p[2] = origin[2] + (static_cast<double>(kz) + 0.5) * dx;
       q[2] = nudged(p[2], dx);
     }
-    for (long ky = k_lo[1]; ky <= k_hi[1]; ++ky) {
+    for (long ky = r.k_lo[1]; ky <= r.k_hi[1]; ++ky) {
       if (dim > 1) {
         p[1] = origin[1] + (static_cast<double>(ky) + 0.5) * dx;
         q[1] = nudged(p[1], dx);
       }
-      for (long kx = k_lo[0]; kx <= k_hi[0]; ++kx) {
+      for (long kx = r.k_lo[0]; kx <= r.k_hi[0]; ++kx) {
         p[0] = origin[0] + (static_cast<double>(kx) + 0.5) * dx;
         q[0] = nudged(p[0], dx);
-        if (shape.contains(q)) out.push_back(p);
+        if (shape.contains(q)) site(p);
       }
     }
   }
+}
+
+}  // namespace
+
+std::vector<Vec3> lattice_fill(const Shape& shape, int dim, double dx) {
+  return lattice_fill(shape, dim, dx, shape.bounds().lo);
+}
+
+std::vector<Vec3> lattice_fill(const Shape& shape, int dim, double dx, const Vec3& origin) {
+  std::vector<Vec3> out;
+  visit_sites(shape, dim, dx, origin, [&](const Vec3& p) { out.push_back(p); });
   return out;
+}
+
+void lattice_visit(const Shape& shape, int dim, double dx, const Vec3& origin,
+                   const std::function<void(const Vec3&)>& site) {
+  visit_sites(shape, dim, dx, origin, site);
+}
+
+FillEstimate estimate_fill(const Shape& shape, int dim, double dx, const Vec3& origin) {
+  const SiteRange r = site_range(shape, dim, dx, origin);
+  FillEstimate e;
+  e.sites = r.sites;
+  e.particles = std::min(r.sites, shape.measure(dim) / std::pow(dx, dim));
+  return e;
 }
 
 std::vector<std::size_t> shuffled_order(std::size_t n, std::uint64_t seed) {

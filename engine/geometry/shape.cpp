@@ -41,6 +41,8 @@ void require_ordered(const char* fn, const Vec3& lo, const Vec3& hi, int n) {
 
 double sq(double v) { return v * v; }
 
+constexpr double kPi = 3.14159265358979323846;
+
 // Axis-aligned box using the first n coordinates (segment n=1, rectangle 2, box 3).
 class AlignedBox final : public Shape {
  public:
@@ -80,6 +82,11 @@ class Ball final : public Shape {
     }
     return b;
   }
+  double measure(int dim) const override {
+    if (dim != n_) return Shape::measure(dim);
+    const double ri = std::sqrt(ri2_);
+    return n_ == 2 ? kPi * (ro2_ - ri2_) : 4.0 / 3.0 * kPi * (ro_ * ro2_ - ri * ri2_);
+  }
 
  private:
   Vec3 c_;
@@ -98,6 +105,7 @@ class Cylinder final : public Shape {
     const double radial2 = sq(d[0] - s * a_[0]) + sq(d[1] - s * a_[1]) + sq(d[2] - s * a_[2]);
     return radial2 < r_ * r_;
   }
+  double measure(int dim) const override { return dim == 3 ? kPi * r_ * r_ * len_ : Shape::measure(dim); }
   // Exact box of the two end discs: a disc of radius r normal to a reaches
   // r*sqrt(1 - a_i^2) along coordinate i.
   Bounds bounds() const override {
@@ -134,6 +142,11 @@ class Union final : public Shape {
     return false;
   }
   Bounds bounds() const override { return b_; }
+  double measure(int dim) const override {
+    double sum = 0;
+    for (const auto& s : parts_) sum += s->measure(dim);
+    return std::min(sum, Shape::measure(dim));
+  }
 
  private:
   std::vector<ShapePtr> parts_;
@@ -145,6 +158,7 @@ class Difference final : public Shape {
   Difference(ShapePtr a, ShapePtr b) : a_(std::move(a)), b_(std::move(b)) {}
   bool contains(const Vec3& p) const override { return a_->contains(p) && !b_->contains(p); }
   Bounds bounds() const override { return a_->bounds(); }  // conservative: b only removes
+  double measure(int dim) const override { return a_->measure(dim); }
 
  private:
   ShapePtr a_, b_;
@@ -169,6 +183,13 @@ class Predicate final : public Shape {
 };
 
 }  // namespace
+
+double Shape::measure(int dim) const {
+  const Bounds b = bounds();
+  double m = 1;
+  for (int i = 0; i < dim && i < 3; ++i) m *= std::max(0.0, b.hi[i] - b.lo[i]);
+  return m;
+}
 
 ShapePtr make_segment(double x0, double x1) {
   require_finite("segment", "x0", x0);

@@ -21,6 +21,11 @@ class Shape {
   virtual ~Shape() = default;
   virtual bool contains(const Vec3& p) const = 0;
   virtual Bounds bounds() const = 0;
+  // Length, area or volume in the first `dim` coordinates, for estimating a
+  // fill before it runs: exact for the primitives, an upper bound for
+  // unions (the parts' sum), differences (the first shape's) and predicates
+  // (their box's: nothing else is known before their calls).
+  virtual double measure(int dim) const;
 };
 using ShapePtr = std::shared_ptr<const Shape>;
 
@@ -43,6 +48,20 @@ ShapePtr make_predicate(const Bounds& box, std::function<bool(const Vec3&)> insi
 // that two touching bodies get interleaving, not overlapping, particles.
 std::vector<Vec3> lattice_fill(const Shape& shape, int dim, double dx);
 std::vector<Vec3> lattice_fill(const Shape& shape, int dim, double dx, const Vec3& origin);
+// The same sites, handed to `site` one by one instead of stored (a dry run
+// counts a body without holding its particles).
+void lattice_visit(const Shape& shape, int dim, double dx, const Vec3& origin,
+                   const std::function<void(const Vec3&)>& site);
+
+// What a fill will cost, known before it runs: the lattice sites it tests
+// (those in the shape's bounds, plus one layer) and the particles it is
+// expected to make, the shape's measure / dx^dim (at most the sites).
+struct FillEstimate {
+  double sites = 0;
+  double particles = 0;
+};
+// Throws std::invalid_argument as lattice_fill does for a bad dx, origin or bounds.
+FillEstimate estimate_fill(const Shape& shape, int dim, double dx, const Vec3& origin);
 // The points in a pseudo-random order from `seed` (Fisher-Yates over a
 // splitmix64 stream: the same on every platform). For scenes stored in an
 // order unrelated to space (benchmarks and tests of the particle reorder).

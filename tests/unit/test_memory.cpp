@@ -93,3 +93,37 @@ TEST_CASE("memory: a hydrodynamic 2-D scene without AV keeps no pair forces", "[
   CHECK(with_av - hydro > 300);  // the pair forces, 32 B per slot, with AV only
   CHECK(hydro < 800);
 }
+
+// The estimate a deck's bodies are checked against before they are filled
+// (bytes_per_particle, api/simulation.hpp) must bound what the engine holds
+// after its first steps, in every dimension, for the heaviest usual scene
+// (strength, AV, the correction; both integrators; the default and a wide
+// smoothing length), and must not be a gross overestimate of it.
+TEST_CASE("memory: bytes_per_particle bounds the engine's heap in 1-, 2- and 3-D", "[memory]") {
+  if (!SPHLUA_OWN_MALLOC) { WARN("sanitizer allocator: glibc's heap count does not apply"); return; }
+  struct Case { int dim; double hdx; IntegratorKind integrator; };
+  const Case cases[] = {{1, 1.3, IntegratorKind::Leapfrog}, {1, 1.3, IntegratorKind::PredictorCorrector},
+                        {2, 1.3, IntegratorKind::Leapfrog}, {2, 1.3, IntegratorKind::PredictorCorrector},
+                        {2, 2.0, IntegratorKind::Leapfrog}, {3, 1.3, IntegratorKind::Leapfrog},
+                        {3, 1.3, IntegratorKind::PredictorCorrector}, {3, 2.0, IntegratorKind::Leapfrog}};
+  for (const Case& c : cases) {
+    const ShapePtr shape = c.dim == 1   ? make_segment(0, 20.0)
+                           : c.dim == 2 ? make_rectangle({0, 0, 0}, {150e-3, 150e-3, 0})
+                                        : make_box({0, 0, 0}, {30e-3, 30e-3, 30e-3});
+    SceneSpec s = hydro_block(c.dim, shape, 2);
+    s.hdx = c.hdx;
+    s.integrator = c.integrator;
+    s.materials[0] = sphlua::test::steel();  // strength: S, L, eps_p
+    s.correction.kind = CorrectionKind::ShawReid;
+    const double n = static_cast<double>(s.bodies[0].x.size());
+    const double before = static_cast<double>(heap_in_use());
+    auto sim = Simulation::create(std::move(s));
+    sim->advance(2);
+    const double measured = (static_cast<double>(heap_in_use()) - before) / n;
+    const double estimate = bytes_per_particle(c.dim, c.hdx, 0.2);
+    INFO(c.dim << "-D, hdx " << c.hdx << (c.integrator == IntegratorKind::Leapfrog ? ", leapfrog" : ", PC") << ", "
+               << n << " particles: " << measured << " B per particle measured, " << estimate << " estimated");
+    CHECK(measured <= estimate);
+    CHECK(measured >= 0.5 * estimate);
+  }
+}
