@@ -12,12 +12,14 @@ add_library(sphlua_lua STATIC
   geometry.cpp
   handles.cpp
   hooks.cpp
+  interrupt.cpp
   lua_values.cpp
   materials.cpp
   options.cpp
   params.cpp
   sandbox.cpp
   planes.cpp
+  resources.cpp
   simulation_binding.cpp
   step_view.cpp
   suggest.cpp

@@ -10,6 +10,7 @@
 #include "convert.hpp"
 #include "handles.hpp"
 #include "options.hpp"
+#include "resources.hpp"
 #include "sandbox.hpp"
 
 namespace sphlua::lua {
@@ -35,28 +36,27 @@ int material_slot(DeckContext& ctx, SimState& sim, int material_id) {
   return slot;
 }
 
-// Calls velocity(x, y, z) -> vx, vy, vz for every particle; the function is at `fn`.
-void velocities_from_function(lua_State* L, int fn, BodySpec& body, int dim, const OptionReader& opt) {
+// velocity(x, y, z) -> vx, vy, vz at one site; the function is at `fn`.
+Vec3 velocity_at(lua_State* L, int fn, const Vec3& x, int dim, const OptionReader& opt) {
   if (!lua_checkstack(L, 8)) throw OptionError("Lua stack exhausted");
-  body.v.assign(body.x.size(), Vec3{0, 0, 0});
-  for (std::size_t i = 0; i < body.x.size(); ++i) {
-    lua_pushvalue(L, fn);
-    for (double c : body.x[i]) lua_pushnumber(L, c);
-    const std::string error = protected_call(L, 3, 3);
-    if (!error.empty()) throw DeckError(ErrorKind::Script, error);
-    for (int k = 0; k < 3; ++k) {
-      const int index = -3 + k;
-      if (lua_isnil(L, index)) {
-        if (k == 0) opt.fail("velocity", "function returned nothing; it must return vx[, vy, vz]");
-        continue;
-      }
-      const double c = to_number(L, index, fmt::format("component {} returned by the 'velocity' function", k + 1));
-      if (k >= dim && c != 0)
-        opt.fail("velocity", fmt::format("function returned a non-zero component {} in a {}-D simulation", k + 1, dim));
-      body.v[i][static_cast<std::size_t>(k)] = c;
+  Vec3 v{0, 0, 0};
+  lua_pushvalue(L, fn);
+  for (double c : x) lua_pushnumber(L, c);
+  const std::string error = protected_call(L, 3, 3);
+  if (!error.empty()) throw DeckError(ErrorKind::Script, error);
+  for (int k = 0; k < 3; ++k) {
+    const int index = -3 + k;
+    if (lua_isnil(L, index)) {
+      if (k == 0) opt.fail("velocity", "function returned nothing; it must return vx[, vy, vz]");
+      continue;
     }
-    lua_pop(L, 3);
+    const double c = to_number(L, index, fmt::format("component {} returned by the 'velocity' function", k + 1));
+    if (k >= dim && c != 0)
+      opt.fail("velocity", fmt::format("function returned a non-zero component {} in a {}-D simulation", k + 1, dim));
+    v[static_cast<std::size_t>(k)] = c;
   }
+  lua_pop(L, 3);
+  return v;
 }
 
 }  // namespace
@@ -107,11 +107,28 @@ int sim_body(lua_State* L) {
     for (int d = 0; d < dim; ++d) sites *= std::floor((b.hi[d] - b.lo[d]) / body.dx) + 2;
     sandbox->check_particles(sites, where(L) + "sim:body: body '" + body.name + "': ");
   }
+  // Before the fill: a body too big for the machine is refused, not allocated.
+  const Vec3 anchor = origin ? *origin : shape.shape->bounds().lo;
+  check_body_bounds(ctx, sim, body.name, estimate_fill(*shape.shape, dim, body.dx, anchor), shape.kind == "predicate");
 
   {
     ActiveThread active(ctx, L);  // predicate shapes call back into Lua on this thread
     ctx.callback_error.clear();
-    body.x = origin ? lattice_fill(*shape.shape, dim, body.dx, *origin) : lattice_fill(*shape.shape, dim, body.dx);
+    if (ctx.config.dry_run) {
+      // Counted, not filled: one sample particle stands for the body (the
+      // velocity function still sees every site, for its errors).
+      body.count = 0;
+      lattice_visit(*shape.shape, dim, body.dx, anchor, [&](const Vec3& p) {
+        if (!ctx.callback_error.empty()) return;
+        const Vec3 v = velocity_fn ? velocity_at(L, velocity_fn, p, dim, opt) : velocity;
+        if (body.count++ == 0) {
+          body.x.assign(1, p);
+          body.v.assign(1, v);
+        }
+      });
+    } else {
+      body.x = lattice_fill(*shape.shape, dim, body.dx, anchor);
+    }
   }
   if (!ctx.callback_error.empty()) {
     const std::string error = std::move(ctx.callback_error);
@@ -122,11 +139,15 @@ int sim_body(lua_State* L) {
     throw OptionError("body '" + body.name + "': the shape holds no particle at dx = " + number_text(body.dx) +
                       " (is the shape smaller than dx, or is its predicate never true?)");
 
-  if (shuffled) shuffle_points(body.x, 0x5eed0000u + static_cast<std::uint64_t>(sim.scene.bodies.size()));
-  if (velocity_fn)
-    velocities_from_function(L, velocity_fn, body, dim, opt);
-  else
-    body.v.assign(body.x.size(), velocity);
+  if (!ctx.config.dry_run) {
+    if (shuffled) shuffle_points(body.x, 0x5eed0000u + static_cast<std::uint64_t>(sim.scene.bodies.size()));
+    if (velocity_fn) {
+      body.v.resize(body.x.size());
+      for (std::size_t i = 0; i < body.x.size(); ++i) body.v[i] = velocity_at(L, velocity_fn, body.x[i], dim, opt);
+    } else {
+      body.v.assign(body.x.size(), velocity);
+    }
+  }
   body.material = material_slot(ctx, sim, material.id);
 
   const int index = static_cast<int>(sim.scene.bodies.size());

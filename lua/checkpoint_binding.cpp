@@ -132,7 +132,10 @@ void setup_checkpoints(DeckContext& ctx, SimState& sim, lua_State* L) {
   try {
     user = sim.engine->restore(ctx.config.restart, id);
   } catch (const CheckpointError& e) {
-    throw DeckError(ErrorKind::Usage, std::string("sphlua: --restart: ") + e.what());
+    std::string message = std::string("sphlua: --restart: ") + e.what();
+    if (e.kind == CheckpointError::Kind::Output)
+      message += " (give --out the directory of the run that wrote the checkpoint; its checkpoints/ folder is in it)";
+    throw DeckError(ErrorKind::Usage, message);
   } catch (const OutputError& e) {
     throw DeckError(ErrorKind::Output, prefix + e.what());
   }

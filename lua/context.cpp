@@ -40,8 +40,23 @@ int exit_code(ErrorKind kind) {
     case ErrorKind::Output: return 5;
     case ErrorKind::Script: return 1;
     case ErrorKind::Sandbox: return 4;
+    case ErrorKind::Interrupted: return 6;
   }
   return 1;
+}
+
+const char* status_name(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::Usage:
+    case ErrorKind::Syntax:
+    case ErrorKind::Option: return "usage";
+    case ErrorKind::Script: return "lua_error";
+    case ErrorKind::Run: return "numerical";
+    case ErrorKind::Sandbox: return "sandbox";
+    case ErrorKind::Output: return "output";
+    case ErrorKind::Interrupted: return "interrupted";
+  }
+  return "lua_error";
 }
 
 }  // namespace sphlua::lua

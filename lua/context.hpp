@@ -45,6 +45,10 @@ struct DeckContext {
   std::string params_site;
   std::vector<MaterialEntry> materials;
   std::vector<std::unique_ptr<SimState>> sims;
+  // The deck's bodies so far, estimated before their fills (resources.hpp).
+  double estimated_particles = 0;
+  double estimated_bytes = 0;
+  const SimState* running = nullptr;  // the simulation inside sim:run() (no other may start in its callbacks)
   bool dry_run_done = false;
   bool restart_done = false;  // --restart is applied to the deck's first sim:run()
 

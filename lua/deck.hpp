@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "api/simulation.hpp"
+#include "errors.hpp"
 
 namespace sphlua::lua {
 
@@ -30,6 +31,11 @@ struct DeckConfig {
   SandboxConfig sandbox;
   std::string source;  // the deck's text if given here (fuzzer); else read from `path`
   std::string restart;                                      // checkpoint to continue the deck's first run from
+  // Bounds of an ordinary run (resources.hpp): the deck's bodies are
+  // estimated before they are filled and refused above them. 0: not given
+  // (the memory bound then defaults to a share of the machine's memory).
+  double max_particles = 0;                                 // --max-particles
+  double max_memory_mb = 0;                                 // --max-memory
 };
 
 // A parameter's value keeps the type of its default (integers stay integers).
@@ -40,9 +46,13 @@ struct DeckRecord {
   std::map<std::string, ParamValue> parameters;  // after overrides
   std::map<std::string, double> metrics;         // sim:report(name, value)
   bool run_attempted = false;                    // a sim:run() reached the engine
-  std::optional<RunStats> stats;                 // of the last completed run
+  bool running = false;                          // a run is in progress (the summary says "running")
+  std::optional<RunStats> stats;                 // of the last run: complete, or where it stopped
+  long failed_step = -1;                         // >= 0: the step at which the last run failed
   std::string run_error;                         // why the last attempted run failed
   std::string deck_error;                        // why the deck failed (possibly after its run)
+  std::optional<ErrorKind> failure;              // how the deck failed (status_name), if it did
+  std::string internal_error;                    // a failure of sphlua itself (exit 1, status "internal_error")
   bool sandboxed = false;                        // the deck ran in the sandbox
 };
 

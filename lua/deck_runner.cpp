@@ -1,23 +1,39 @@
 #include "deck_runner.hpp"
 
 #include <fstream>
+#include <sstream>
 
 #include <lua.hpp>
 
 #include "bindings.hpp"
 #include "context.hpp"
+#include "interrupt.hpp"
 #include "sandbox.hpp"
 
 namespace sphlua::lua {
 
+namespace {
+
+// "file:line: " of the innermost Lua function on the stack, for an error
+// whose value carries no position (error(nil), error({}), error("x", 0)).
+std::string innermost_lua_site(lua_State* L) {
+  lua_Debug ar;
+  for (int level = 1; lua_getstack(L, level, &ar); ++level)
+    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0) return std::string(ar.short_src) + ":" + std::to_string(ar.currentline) + ": ";
+  return {};
+}
+
+}  // namespace
+
 int traceback_handler(lua_State* L) {
   if (lua_touserdata(L, 1) == &dry_run_sentinel) return 1;  // not an error
   const char* message = lua_tostring(L, 1);
+  if (message && !*message) message = lua_pushfstring(L, "%s(empty error message)", innermost_lua_site(L).c_str());
   if (!message) {
     if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING)
       message = lua_tostring(L, -1);
     else
-      message = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+      message = lua_pushfstring(L, "%s(error object is a %s value)", innermost_lua_site(L).c_str(), luaL_typename(L, 1));
   }
   // Errors raised by the binding are complete (file:line of the deck call and
   // what is wrong); a traceback would only bury them.
@@ -54,13 +70,12 @@ DeckRunner::DeckRunner(DeckConfig config, std::ostream& out)
 
 namespace {
 
-// The first two lines of a deck file: enough for the "-- sphlua: sandbox" marker.
-std::string head_of(const std::string& path) {
-  std::ifstream in(path);
-  std::string first, second;
-  std::getline(in, first);
-  std::getline(in, second);
-  return first + "\n" + second;
+// The deck's text, for the "-- sphlua: sandbox" marker (read_sandbox_marker).
+std::string text_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace
@@ -68,7 +83,10 @@ std::string head_of(const std::string& path) {
 DeckRunner::~DeckRunner() {
   // Lua first: its finalisers release shapes, while the context (and the
   // engines the handles point into) must still exist.
-  if (L_) lua_close(L_);
+  if (L_) {
+    interrupt::watch(nullptr);
+    lua_close(L_);
+  }
 }
 
 const DeckRecord& DeckRunner::record() const { return ctx_->record; }
@@ -76,7 +94,16 @@ const DeckRecord& DeckRunner::record() const { return ctx_->record; }
 void DeckRunner::fail(ErrorKind kind, const std::string& text) {
   std::string message = text;
   if (sandbox_ && sandbox_->explain(message)) kind = ErrorKind::Sandbox;
+  // A signal stops the deck wherever it is (a Lua error raised by the
+  // interrupt hook, or any error on the way out).
+  if (interrupt::received()) kind = ErrorKind::Interrupted;
+  // "Nothing ran" (exit 2) is false once a run has written output: the
+  // same errors after it are errors of the deck's code.
+  const bool refusal = kind == ErrorKind::Usage || kind == ErrorKind::Syntax || kind == ErrorKind::Option;
+  if (refusal && ctx_->record.run_attempted) kind = ErrorKind::Script;
   ctx_->record.deck_error = message;
+  ctx_->record.failure = kind;
+  ctx_->record.running = false;
   throw DeckError(kind, message);
 }
 
@@ -86,7 +113,14 @@ void DeckRunner::run() {
   SandboxConfig sandbox = cfg.sandbox;
   // The deck's own request is read before any of its code runs, so no code of
   // it ever sees the unrestricted libraries; it can only switch the sandbox on.
-  if (!sandbox.enabled) sandbox.enabled = deck_requests_sandbox(cfg.source.empty() ? head_of(cfg.path) : cfg.source);
+  // A line meant as the request that is not one stops the deck: running it
+  // unsandboxed would silently go against what its author asked for.
+  const SandboxMarker marker = read_sandbox_marker(cfg.source.empty() ? text_of(cfg.path) : cfg.source);
+  if (!marker.problem.empty())
+    fail(ErrorKind::Usage, cfg.path + ":" + std::to_string(marker.line) + ": " + marker.problem + ": '" + marker.text +
+                               "'. Write '-- sphlua: sandbox' before the deck's first line of code to run it in the "
+                               "sandbox (or --sandbox), or remove the line to run it without");
+  if (!sandbox.enabled) sandbox.enabled = marker.enabled;
   ctx_->record.sandboxed = sandbox.enabled;
   if (sandbox.enabled) {
     sandbox_ = std::make_unique<Sandbox>(sandbox, cfg.path, cfg.out_dir);
@@ -97,6 +131,7 @@ void DeckRunner::run() {
   }
   if (!L_) fail(ErrorKind::Script, "cannot create a Lua state (out of memory)");
   ctx_->install(L_);
+  interrupt::watch(L_);
   register_deck_api(L_);
 
   lua_pushcfunction(L_, traceback_handler);
@@ -122,6 +157,8 @@ void DeckRunner::run() {
     fail(kind, message);
   }
   lua_settop(L_, 0);
+  if (interrupt::received())  // a signal the deck's own code swallowed (pcall)
+    fail(ErrorKind::Interrupted, cfg.path + ": interrupted by " + interrupt::signal_name(interrupt::received()));
   if (ctx_->dry_run_done) return;
   try {
     check_overrides_consumed(*ctx_);

@@ -15,10 +15,16 @@ enum class ErrorKind {
   Run,     // the engine failed numerically (sphlua::RunError)
   Sandbox, // the sandbox refused a call or a bound was exceeded (sandbox.hpp)
   Output,  // the run's output could not be written (sphlua::OutputError)
+  Interrupted,  // SIGINT or SIGTERM stopped the deck (interrupt.hpp)
 };
 
-// Exit codes of the sphlua executable, one per kind (documented in main.cpp).
+// Exit codes of the sphlua executable, one per kind (documented in main.cpp
+// and docs/running.md).
 int exit_code(ErrorKind kind);
+
+// The summary's "status" of a deck that failed this way: "usage",
+// "lua_error", "numerical", "sandbox", "output", "interrupted".
+const char* status_name(ErrorKind kind);
 
 class DeckError : public std::runtime_error {
  public:

@@ -1,19 +1,27 @@
 // sphlua DECK.lua [name=value ...] [--out DIR] [--dry-run] [--progress] [--steps N] [--threads N]
-//        [--sandbox ...] [--restart FILE]
+//        [--max-particles N] [--max-memory MB] [--sandbox ...] [--restart FILE]
 //
-// Exit codes: 0 success; 1 a runtime error in the deck's Lua code (callbacks
-// included) or an internal error; 2 a usage, syntax or option error, or a
-// refused --restart checkpoint (nothing ran); 3 a numerical failure of the
-// run (sphlua::RunError); 4 the sandbox stopped the deck (a refused call or
-// an exceeded bound); 5 the output could not be written (unwritable
-// directory, disk full; earlier output stays readable).
+// Exit codes (docs/running.md has the table, with what each leaves on disk):
+// 0 success; 1 a runtime error in the deck's Lua code (callbacks included,
+// and an option error after a run has written output) or an internal error;
+// 2 a usage, syntax or option error, a refused bound or --restart
+// checkpoint: nothing ran, nothing was written; 3 a numerical failure of the
+// run (sphlua::RunError: a stability guard); 4 the sandbox stopped the deck
+// (a refused call or an exceeded bound); 5 the output could not be written
+// (unwritable directory, disk full; earlier output stays readable); 6
+// interrupted by SIGINT or SIGTERM (the run finished its step and wrote a
+// checkpoint if the deck checkpoints, the final snapshot and the summary).
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,6 +30,7 @@
 #include "api/simulation.hpp"
 #include "parallel/threads.hpp"
 #include "deck_runner.hpp"
+#include "interrupt.hpp"
 #include "sandbox_options.hpp"
 #include "summary.hpp"
 
@@ -39,6 +48,8 @@ struct Arguments {
   bool progress = false;
   long steps = 0;    // > 0: stop after this many steps (benchmarks)
   int threads = 0;   // > 0: engine threads; 0: OMP_NUM_THREADS or all cores
+  double max_particles = 0;  // > 0: --max-particles
+  double max_memory_mb = 0;  // > 0: --max-memory
   sphlua::lua::SandboxConfig sandbox;
   std::string restart;
 };
@@ -76,6 +87,8 @@ int run(const Arguments& args) {
   if (args.threads > 0) sphlua::set_threads(args.threads);
   cfg.sandbox = args.sandbox;
   cfg.restart = args.restart;
+  cfg.max_particles = args.max_particles;
+  cfg.max_memory_mb = args.max_memory_mb;
   if (!split_assignments(args.assignments, cfg)) return 2;
   const fs::path out_dir = args.out.empty() ? fs::path("out") / fs::path(args.deck).stem() : fs::path(args.out);
   cfg.out_dir = out_dir.string();
@@ -103,22 +116,31 @@ int run(const Arguments& args) {
 
   sphlua::lua::DeckRunner runner(cfg, std::cout);
   int status = 0;
+  std::string internal;
   try {
     runner.run();
   } catch (const DeckError& e) {
     std::cout.flush();
     std::cerr << e.what() << '\n';
     status = e.exit_code();
+  } catch (const std::exception& e) {  // std::bad_alloc, a bug
+    std::cout.flush();
+    internal = std::string("sphlua: internal error: ") + e.what();
+    std::cerr << internal << '\n';
+    status = 1;
   }
-  // A summary whenever a run was attempted, also if the deck failed later on.
-  const auto& record = runner.record();
+  // A summary whenever a run was attempted, however the deck ended: it
+  // replaces the "running" one the run started with.
+  sphlua::lua::DeckRecord record = runner.record();
+  record.running = false;
+  if (!internal.empty()) record.internal_error = internal;
   if (!args.dry_run && (record.run_attempted || !record.metrics.empty())) {
     const fs::path file = out_dir / "summary.json";
     try {
       sphlua::lua::write_summary(file, record);
     } catch (const std::exception& e) {
       std::cerr << "sphlua: " << e.what() << '\n';
-      if (status == 0) status = 1;
+      if (status == 0) status = 5;
     }
     sphlua::lua::print_summary(std::cout, record);
     std::cout << "   summary     " << file.string() << '\n';
@@ -126,21 +148,74 @@ int run(const Arguments& args) {
   return status;
 }
 
+// CLI11's own numeric checks answer "abc" with the type's whole range (309
+// digits for a double): these say what is wanted and quote what was given.
+// An integer may be written as a number with an exponent ("1e9"): it is
+// handed on as its digits.
+CLI::Validator positive_integer(long long max) {
+  return CLI::Validator(
+      [max](std::string& s) -> std::string {
+        long long v = 0;
+        const char* end = s.data() + s.size();
+        auto [p, ec] = std::from_chars(s.data(), end, v);
+        if (ec == std::errc() && p != end) {  // "1e9", "2.0": exact integers in other spellings
+          char* stop = nullptr;
+          const double d = std::strtod(s.c_str(), &stop);
+          if (stop == s.c_str() + s.size() && std::isfinite(d) && d == std::floor(d)) {
+            if (!(d <= static_cast<double>(max)) || d >= 9.2e18) return "must be at most " + std::to_string(max) + ", got '" + s + "'";
+            v = static_cast<long long>(d);
+            p = end;
+          }
+        }
+        if (ec == std::errc::result_out_of_range || (ec == std::errc() && p == end && v > max))
+          return "must be at most " + std::to_string(max) + ", got '" + s + "'";
+        if (ec != std::errc() || p != end || v < 1) return "must be a positive integer, got '" + s + "'";
+        s = std::to_string(v);
+        return {};
+      },
+      "N >= 1");
+}
+
+CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const double v = s.empty() ? 0.0 : std::strtod(s.c_str(), &end);
+        if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v) || errno == ERANGE || !(v > 0))
+          return "must be a positive number, got '" + s + "'";
+        return {};
+      },
+      "X > 0");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  sphlua::lua::interrupt::install();
   CLI::App app{"sphlua: SPH for impact mechanics; runs a Lua input deck"};
   Arguments args;
   app.add_option("deck", args.deck, "the deck, a Lua file")->required();
   app.add_option("parameters", args.assignments, "overrides of the deck's sph.params, as name=value");
   app.add_option("--out", args.out, "output directory (default: out/<deck name>)");
-  app.add_flag("--dry-run", args.dry_run, "build the scene, print the pipeline and stop before running");
+  app.add_flag("--dry-run", args.dry_run,
+               "check the deck and describe the scene (bodies counted, not filled), print the pipeline and stop "
+               "before running; writes nothing");
   app.add_flag("--progress", args.progress, "print a progress line during the run");
   app.add_option("--steps", args.steps, "stop after N steps, whatever the deck's t_end or max_steps (benchmarks)")
-      ->check(CLI::PositiveNumber);
+      ->transform(positive_integer(std::numeric_limits<long>::max()));
   app.add_option("--threads", args.threads, "threads of the engine (default: OMP_NUM_THREADS, else all cores)")
-      ->check(CLI::PositiveNumber);
-  sphlua::lua::add_sandbox_options(app, args.sandbox);
+      ->transform(positive_integer(4096));
+  app.add_option("--max-particles", args.max_particles,
+                 "refuse a deck whose bodies are estimated at more than N particles (given, it replaces the "
+                 "default memory bound)")
+      ->check(positive_number());
+  app.add_option("--max-memory", args.max_memory_mb,
+                 "refuse a deck whose bodies are estimated to need more than MB megabytes "
+                 "(default: half of this machine's memory)")
+      ->check(positive_number());
+  sphlua::lua::add_sandbox_options(app, args.sandbox, positive_integer(std::numeric_limits<long long>::max()),
+                                   positive_number());
   app.add_option("--restart", args.restart, "continue from a checkpoint written by sim:checkpoint (same deck and parameters)");
   app.set_version_flag("--version", std::string("sphlua ") + sphlua::version());
   try {

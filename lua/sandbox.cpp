@@ -1,6 +1,7 @@
 #include "sandbox.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -258,6 +259,10 @@ void restrict_libraries(lua_State* L) {
   refuse(L, package, "loadlib", "package.loadlib", "no native code in the sandbox");
   lua_pushliteral(L, "");
   lua_setfield(L, package, "cpath");
+  // A string, as outside the sandbox, so decks that extend it still run;
+  // require never reads it (it loads from the deck's folder only).
+  lua_pushliteral(L, "");
+  lua_setfield(L, package, "path");
   lua_setfield(L, G, "package");
 
   lua_newtable(L);
@@ -438,32 +443,63 @@ std::string Sandbox::refusal(const std::string& function, const std::string& pat
                      function, path, deck_dir_.string(), out);
 }
 
-bool deck_requests_sandbox(const std::string& source) {
+SandboxMarker read_sandbox_marker(const std::string& source) {
   std::string_view s = source;
   if (s.substr(0, 3) == "\xEF\xBB\xBF") s.remove_prefix(3);
-  auto next_line = [&s]() {
+  auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+  SandboxMarker out;
+  bool header = true;  // still in the leading lines: "#!", blank lines and "--" comments
+  int number = 0;
+  while (!s.empty() || number == 0) {
     const auto end = s.find('\n');
     std::string_view line = s.substr(0, end);
     s = end == std::string_view::npos ? std::string_view() : s.substr(end + 1);
-    return line;
-  };
-  std::string_view line = next_line();
-  if (!line.empty() && line[0] == '#') line = next_line();  // a "#!" line, which Lua skips too
-  auto skip_blanks = [&line]() {
-    while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
-  };
-  auto take = [&line](std::string_view word) {
-    if (line.substr(0, word.size()) != word) return false;
-    line.remove_prefix(word.size());
-    return true;
-  };
-  if (!take("--")) return false;
-  skip_blanks();
-  if (!take("sphlua:")) return false;
-  skip_blanks();
-  if (!take("sandbox")) return false;
-  while (!line.empty() && (line.back() == ' ' || line.back() == '\t' || line.back() == '\r')) line.remove_suffix(1);
-  return line.empty();
+    ++number;
+    std::string_view rest = line;
+    while (!rest.empty() && blank(rest.front())) rest.remove_prefix(1);
+    while (!rest.empty() && blank(rest.back())) rest.remove_suffix(1);
+    const bool comment = rest.substr(0, 2) == "--";
+    const bool shebang = number == 1 && !line.empty() && line[0] == '#';
+    // "-- sphlua[:] sandbox...": the marker, or a line meant as it.
+    bool marker = false, meant = false;
+    if (comment) {
+      std::string_view w = rest.substr(2);
+      auto skip = [&] { while (!w.empty() && blank(w.front())) w.remove_prefix(1); };
+      auto word = [&](std::string_view expected) {
+        if (w.size() < expected.size()) return false;
+        for (std::size_t k = 0; k < expected.size(); ++k)
+          if (lower(w[k]) != expected[k]) return false;
+        w.remove_prefix(expected.size());
+        return true;
+      };
+      skip();
+      if (word("sphlua")) {
+        skip();
+        if (!w.empty() && w.front() == ':') w.remove_prefix(1);
+        skip();
+        if (word("sandbox")) {
+          meant = true;
+          marker = w.empty();
+        }
+      }
+    }
+    if (meant) {
+      if (marker && header) {
+        out.enabled = true;
+      } else if (out.problem.empty()) {
+        out.line = number;
+        out.problem = marker ? "the sandbox marker comes after the deck's first line of code, too late to take effect"
+                             : "this line reads as a sandbox marker but is not one";
+        out.text = std::string(rest);
+      }
+    }
+    if (!(shebang || rest.empty() || comment)) header = false;
+    if (end == std::string_view::npos) break;
+  }
+  return out;
 }
+
+bool deck_requests_sandbox(const std::string& source) { return read_sandbox_marker(source).enabled; }
 
 }  // namespace sphlua::lua

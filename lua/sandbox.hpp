@@ -101,8 +101,20 @@ class Sandbox {
   std::string violation_;  // the last refusal or exceeded bound
 };
 
-// "-- sphlua: sandbox" as the deck's first line (after an optional "#!" line):
-// the deck asks for the sandbox before any of its code runs.
-bool deck_requests_sandbox(const std::string& source);
+// "-- sphlua: sandbox" among the deck's first lines (before any code: after
+// an optional "#!" line, blank lines and other comments; letter case and
+// spaces free, the colon optional): the deck asks for the sandbox before any
+// of its code runs. A line that reads as the marker but is not one
+// ("-- sphlua: sandbox off", "-- sphlua: sandboxed"), or the marker after the
+// first line of code, is a problem: the runner refuses the deck rather than
+// run it unsandboxed against its author's intent.
+struct SandboxMarker {
+  bool enabled = false;
+  int line = 0;         // of the problem
+  std::string problem;  // "" if none
+  std::string text;     // the line
+};
+SandboxMarker read_sandbox_marker(const std::string& source);
+bool deck_requests_sandbox(const std::string& source);  // read_sandbox_marker(source).enabled
 
 }  // namespace sphlua::lua

@@ -8,17 +8,19 @@
 
 namespace sphlua::lua {
 
-inline void add_sandbox_options(CLI::App& app, SandboxConfig& c) {
+// `integer` and `number` check the values (main.cpp: positive, quoting a bad one).
+inline void add_sandbox_options(CLI::App& app, SandboxConfig& c, const CLI::Validator& integer,
+                                const CLI::Validator& number) {
   app.add_flag("--sandbox", c.enabled,
                "run an untrusted deck: no programs, no native modules, files only in the deck's folder "
                "(read) and the output directory, bounded Lua instructions and memory");
   app.add_option("--sandbox-instructions", c.instructions,
                  "Lua instructions per callback and for the deck's top level (default 1e9; implies --sandbox)")
-      ->check(CLI::PositiveNumber);
+      ->transform(integer);
   app.add_option("--sandbox-memory", c.memory_mb, "MB of Lua memory for the deck (default 1024; implies --sandbox)")
-      ->check(CLI::PositiveNumber);
+      ->check(number);
   app.add_option("--sandbox-particles", c.particles, "particles per body (default 1e7; implies --sandbox)")
-      ->check(CLI::PositiveNumber);
+      ->check(number);
 }
 
 inline void apply_sandbox_options(const CLI::App& app, SandboxConfig& c) {

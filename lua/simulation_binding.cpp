@@ -10,8 +10,10 @@
 #include "context.hpp"
 #include "convert.hpp"
 #include "handles.hpp"
+#include "interrupt.hpp"
 #include "options.hpp"
 #include "suggest.hpp"
+#include "summary.hpp"
 
 namespace sphlua::lua {
 
@@ -126,6 +128,7 @@ void read_guards(OptionReader& opt, SceneSpec& sc) {
   }
   sc.guards.max_speed = opt.number("max_speed", 0.0, Range::positive());
   sc.guards.dt_collapse = opt.number("dt_collapse", sc.guards.dt_collapse, Range{0.0, 1.0, true, true});
+  sc.guards.max_projected_steps = opt.number("max_projected_steps", sc.guards.max_projected_steps, Range::positive());
 }
 
 int simulation(lua_State* L) {
@@ -140,10 +143,25 @@ int simulation(lua_State* L) {
   if (*dim < 1 || *dim > 3) opt.fail("dim", "must be 1, 2 or 3, got " + std::to_string(*dim));
   sc.dim = static_cast<int>(*dim);
 
+  // The name is the stem of the output files: two simulations of one name
+  // would overwrite each other's. A given name must be new; the default,
+  // the deck's file name, gets _2, _3, ... for the second, third, ...
+  const auto taken = [&](const std::string& name) -> const SimState* {
+    for (const auto& other : ctx.sims)
+      if (other->name == name) return other.get();
+    return nullptr;
+  };
   const std::string stem = std::filesystem::path(ctx.config.path).stem().string();
-  sim->name = opt.string("name").value_or(is_file_stem(stem) ? stem : "run");
+  const auto given = opt.string("name");
+  const std::string base = is_file_stem(stem) ? stem : "run";
+  sim->name = given.value_or(base);
+  for (int k = 2; !given && taken(sim->name); ++k) sim->name = base + "_" + std::to_string(k);
   if (!is_file_stem(sim->name))
     opt.fail("name", "'" + sim->name + "' names the output files: use letters, digits, '-', '_' and '.'");
+  if (const SimState* other = taken(sim->name))
+    opt.fail("name", "'" + sim->name + "' is already the name of the simulation at " + site_name(other->site) +
+                         ": the name is the stem of the output files, and two simulations of one name would "
+                         "overwrite each other's output (give each its own 'name')");
   sc.kernel = opt.choice<KernelKind>("kernel", {{"cubic-spline", KernelKind::CubicSpline},
                                                  {"wendland-c2", KernelKind::WendlandC2}})
                   .value_or(sc.kernel);
@@ -219,6 +237,36 @@ std::string site_for(const SimState& sim, std::string option, const std::string&
   return sim.site;
 }
 
+// A SceneError names one body by its deck line (site_for); another body it
+// names ("... of body 'plate'") gets its line too.
+std::string with_body_sites(const SimState& sim, std::string message) {
+  bool first = true;
+  for (std::size_t b = 0; b < sim.scene.bodies.size() && b < sim.body_sites.size(); ++b) {
+    const std::string quoted = "body '" + sim.scene.bodies[b].name + "'";
+    const auto at = message.find(quoted);
+    if (at == std::string::npos) continue;
+    if (at == 0 && first) { first = false; continue; }  // the one the site names
+    message.insert(at + quoted.size(), " (added at " + site_name(sim.body_sites[b]) + ")");
+  }
+  return message;
+}
+
+std::string interrupted_text() { return "interrupted by " + interrupt::signal_name(interrupt::received()); }
+
+// summary.json says "running" while the run is going: a run that is killed
+// leaves that, not the summary of an earlier run.
+void mark_running(DeckContext& ctx) {
+  ctx.record.running = true;
+  if (ctx.config.out_dir.empty()) return;
+  try {
+    std::error_code ec;
+    std::filesystem::create_directories(ctx.config.out_dir, ec);  // the engine would create it next
+    write_summary(std::filesystem::path(ctx.config.out_dir) / "summary.json", ctx.record);
+  } catch (const std::exception& e) {
+    throw DeckError(ErrorKind::Output, "sphlua: cannot write the summary: " + std::string(e.what()));
+  }
+}
+
 // Hands the particle arrays to the engine; the deck-side scene keeps the rest.
 SceneSpec take_scene(SimState& sim) {
   std::vector<BodySpec> bodies = std::move(sim.scene.bodies);
@@ -258,6 +306,9 @@ int sim_run(lua_State* L) {
   SimState& sim = self(L, "run");
   if (lua_gettop(L) != 1) throw OptionError("takes no arguments");
   if (sim.run_started) throw OptionError("was already called for this simulation (a simulation runs once)");
+  if (ctx.running)
+    throw OptionError("cannot start inside a callback of simulation '" + ctx.running->name +
+                      "', which is running (run the simulations one after the other)");
   check_overrides_consumed(ctx);  // before anything runs
   if (sim.scene.bodies.empty()) throw OptionError("the simulation has no bodies (add them with sim:body{...})");
   sim.run_started = true;
@@ -271,10 +322,12 @@ int sim_run(lua_State* L) {
     scene.max_steps = ctx.config.steps;
     scene.max_steps_reason = "steps";
   }
+  if (interrupt::received()) throw DeckError(ErrorKind::Interrupted, where(L) + "sim:run: " + interrupted_text());
   try {
     sim.engine = Simulation::create(std::move(scene));
   } catch (const SceneError& e) {
-    throw DeckError(ErrorKind::Option, site_for(sim, e.option, e.what()) + "option '" + e.option + "': " + e.what());
+    throw DeckError(ErrorKind::Option, site_for(sim, e.option, e.what()) + "option '" + e.option + "': " +
+                                           with_body_sites(sim, e.what()));
   }
 
   if (ctx.config.dry_run) {
@@ -289,12 +342,29 @@ int sim_run(lua_State* L) {
   setup_checkpoints(ctx, sim, L);
   ctx.record.run_attempted = true;
   ctx.record.stats.reset();
+  ctx.record.failed_step = -1;
   ctx.record.run_error.clear();
+  // From here on the output directory is this run's: a summary left by an
+  // earlier run there would describe output that is being replaced.
+  mark_running(ctx);
+  sim.engine->set_interrupt(interrupt::flag());
   RunStats stats;
   try {
     ActiveThread active(ctx, L);  // callbacks run on this thread
+    const interrupt::EngineRun engine_run;
+    struct Running {
+      DeckContext& ctx;
+      Running(DeckContext& c, const SimState& s) : ctx(c) { ctx.running = &s; }
+      ~Running() { ctx.running = nullptr; }
+    } running(ctx, sim);
     stats = sim.engine->run();
   } catch (const std::exception& e) {
+    // Where the run stopped, for the summary.
+    ctx.record.running = false;
+    RunStats partial = sim.engine->stats();
+    partial.stop_reason = "error";
+    ctx.record.stats = partial;
+    ctx.record.failed_step = partial.steps;
     // A callback's error may reach us rewrapped by the engine: report the original.
     if (!sim.hook_error.empty()) {
       ctx.record.run_error = sim.hook_error;
@@ -303,9 +373,19 @@ int sim_run(lua_State* L) {
     ctx.record.run_error = e.what();
     if (dynamic_cast<const RunError*>(&e)) throw DeckError(ErrorKind::Run, where(L) + "sim:run: " + e.what());
     if (dynamic_cast<const OutputError*>(&e)) throw DeckError(ErrorKind::Output, where(L) + "sim:run: output failed: " + e.what());
+    if (const auto* d = dynamic_cast<const DeckError*>(&e)) throw DeckError(d->kind(), d->what());
     throw;
   }
+  ctx.record.running = false;
   ctx.record.stats = stats;
+  if (stats.stop_reason == "interrupted") {
+    std::string text = fmt::format("sim:run: {} at step {}, t = {:g} s: ", interrupted_text(), stats.steps, stats.t_final);
+    const std::string ckpt = sim.engine->last_checkpoint();
+    if (!ctx.config.out_dir.empty())
+      text += ckpt.empty() ? "wrote the final snapshot and the series (the deck writes no checkpoints)"
+                           : "wrote checkpoint " + ckpt + ", the final snapshot and the series; continue with --restart " + ckpt;
+    throw DeckError(ErrorKind::Interrupted, where(L) + text);
+  }
   push_stats(L, stats);
   return 1;
 }

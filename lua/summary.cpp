@@ -1,5 +1,7 @@
 #include "summary.hpp"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <ostream>
 #include <stdexcept>
@@ -26,30 +28,48 @@ std::string to_text(const ParamValue& v) {
 
 }  // namespace
 
+std::string summary_status(const DeckRecord& r) {
+  if (r.running) return "running";
+  if (!r.internal_error.empty()) return "internal_error";
+  if (r.failure) return status_name(*r.failure);
+  return "ok";
+}
+
 nlohmann::json summary_json(const DeckRecord& r) {
   const RunStats stats = r.stats.value_or(RunStats{});
   nlohmann::json j;
   j["deck"] = r.deck;
+  // A summary must never pass for another run's or for a good one: say how this run ended.
+  const std::string status = summary_status(r);
+  j["status"] = status;
+  if (status == "running") j["pid"] = static_cast<long>(::getpid());
+  const std::string error = !r.internal_error.empty() ? r.internal_error : !r.deck_error.empty() ? r.deck_error : r.run_error;
+  if (status != "ok" && status != "running" && !error.empty()) j["error"] = error;
   j["sandbox"] = r.sandboxed;
   j["parameters"] = nlohmann::json::object();
   for (const auto& [name, value] : r.parameters) j["parameters"][name] = to_json(value);
-  j["wall_time_s"] = stats.wall_time_s;
+  // The step and time the run reached (where it failed or was stopped, if it did).
   j["steps"] = stats.steps;
+  j["t_final"] = stats.t_final;
+  j["failed_step"] = r.failed_step >= 0 ? nlohmann::json(r.failed_step) : nlohmann::json(nullptr);
   j["particles"] = stats.particles;
   j["threads"] = r.stats ? stats.threads : sphlua::threads();
+  j["stop_reason"] = r.stats ? stats.stop_reason : std::string(status == "running" ? "" : "error");
+  // What this process did (after --restart: since the checkpoint).
+  j["restarted_from_step"] = stats.first_step;
+  j["steps_run"] = stats.steps_run;
+  j["wall_time_s"] = stats.wall_time_s;
   j["particle_steps_per_second"] = stats.particle_steps_per_second;
   j["pair_interactions_per_second"] = stats.pair_interactions_per_second;
   j["neighbour_rebuilds"] = stats.neighbour_rebuilds;
-  j["t_final"] = stats.t_final;
-  j["stop_reason"] = r.stats ? stats.stop_reason : std::string("error");
+  // Since step 0, through restarts.
+  j["cumulative"] = {{"steps", stats.steps},
+                     {"neighbour_rebuilds", stats.cumulative_neighbour_rebuilds},
+                     {"wall_time_s", stats.cumulative_wall_time_s}};
   j["pass_time_s"] = nlohmann::json::object();
   for (const auto& [pass, seconds] : stats.pass_time_s) j["pass_time_s"][pass] = seconds;
   j["metrics"] = nlohmann::json::object();
   for (const auto& [name, value] : r.metrics) j["metrics"][name] = value;
-  // A stale summary must never pass for a good one: say how this run ended.
-  const bool ok = r.stats.has_value() && r.deck_error.empty();
-  j["status"] = ok ? "ok" : "error";
-  if (!ok) j["error"] = !r.deck_error.empty() ? r.deck_error : r.run_error;
   return j;
 }
 
@@ -58,7 +78,8 @@ void write_summary(const std::filesystem::path& file, const DeckRecord& record) 
   tmp += ".tmp";
   {
     std::ofstream out(tmp);
-    out << summary_json(record).dump(2) << '\n';
+    // replace: a message or a stop reason may carry invalid UTF-8; never throw at the end of a run.
+    out << summary_json(record).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
   }
   std::error_code ec;
@@ -73,15 +94,18 @@ void print_summary(std::ostream& out, const DeckRecord& r) {
     for (const auto& [name, value] : r.parameters) line += (line.empty() ? "" : " ") + name + "=" + to_text(value);
     out << "   parameters  " << line << '\n';
   }
+  const std::string status = summary_status(r);
   if (r.stats) {
     const RunStats& s = *r.stats;
-    out << fmt::format("   run         {} steps, {} particles, t = {:.6g} s, stopped by {}\n", s.steps, s.particles,
-                       s.t_final, s.stop_reason.empty() ? "?" : s.stop_reason);
+    const std::string how = status == "ok" ? "stopped by " + (s.stop_reason.empty() ? std::string("?") : s.stop_reason)
+                                           : status + (r.failed_step >= 0 ? " at step " + std::to_string(r.failed_step) : "");
+    out << fmt::format("   run         {} steps, {} particles, t = {:.6g} s, {}\n", s.steps, s.particles, s.t_final, how);
+    if (s.first_step > 0) out << fmt::format("   restart     from step {}: {} steps run here\n", s.first_step, s.steps_run);
     out << fmt::format("   speed       {:.3g} particle-steps/s, {:.3g} pair interactions/s, wall {:.3g} s, {} thread{}\n",
                        s.particle_steps_per_second, s.pair_interactions_per_second, s.wall_time_s, s.threads,
                        s.threads == 1 ? "" : "s");
   } else if (r.run_attempted) {
-    out << "   run         failed\n";
+    out << "   run         " << status << "\n";
   }
   if (!r.metrics.empty()) {
     std::size_t width = 0;

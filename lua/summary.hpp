@@ -10,6 +10,10 @@
 
 namespace sphlua::lua {
 
+// "ok", "running" (a run in progress, or killed: no process wrote its end),
+// status_name() of the failure, or "internal_error".
+std::string summary_status(const DeckRecord& record);
+
 nlohmann::json summary_json(const DeckRecord& record);
 
 // Writes summary_json(record) to `file` atomically (temporary file, then

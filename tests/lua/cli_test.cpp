@@ -124,7 +124,7 @@ TEST_CASE("a Lua error inside a callback stops the run with file:line and a trac
   CHECK_THAT(r.out, !Contains("not reached"));
   // The failed run still leaves a summary, marked as failed.
   const auto j = nlohmann::json::parse(test::read_file(out / "summary.json"));
-  CHECK(j["status"] == "error");
+  CHECK(j["status"] == "lua_error");
   CHECK_THAT(j["error"].get<std::string>(), Contains("callback_error.lua:9"));
 }
 

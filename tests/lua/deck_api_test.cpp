@@ -123,12 +123,13 @@ sim:run()
 }
 
 TEST_CASE("a view kept beyond its callback is refused", "[hooks]") {
+  // After the run: an error of the deck's code (exit 1), not "nothing ran".
   const auto msg = failure(run_text("stale.lua", std::string(bar_1d) + R"(
 local kept
 sim:on_step{ function(s) kept = s end }
 sim:run()
 local t = kept.time
-)"));
+)"), ErrorKind::Script);
   CHECK_THAT(msg, Contains("stale.lua:9:"));
   CHECK_THAT(msg, Contains("callback that has returned"));
 }
@@ -166,11 +167,13 @@ TEST_CASE("a dry run describes the scene and ends the deck at sim:run", "[run]")
 TEST_CASE("results before the run, and running twice, are errors", "[run]") {
   CHECK_THAT(failure(run_text("early.lua", std::string(bar_1d) + "sim:series('x')\n")),
              Contains("early.lua:5: sim:series: sim:series() is available only after sim:run()"));
-  CHECK_THAT(failure(run_text("twice.lua", std::string(bar_1d) + "sim:run()\nsim:run()\n")),
+  // After a run these are errors of the deck's code (exit 1): output was written.
+  CHECK_THAT(failure(run_text("twice.lua", std::string(bar_1d) + "sim:run()\nsim:run()\n"), ErrorKind::Script),
              Contains("twice.lua:6: sim:run: was already called"));
-  CHECK_THAT(failure(run_text("late.lua", std::string(bar_1d) + "sim:run()\nsim:on_step{ function() end }\n")),
+  CHECK_THAT(failure(run_text("late.lua", std::string(bar_1d) + "sim:run()\nsim:on_step{ function() end }\n"),
+                     ErrorKind::Script),
              Contains("late.lua:6: sim:on_step: callbacks must be registered before sim:run()"));
-  CHECK_THAT(failure(run_text("noseries.lua", std::string(bar_1d) + "sim:run()\nsim:series('kee')\n")),
+  CHECK_THAT(failure(run_text("noseries.lua", std::string(bar_1d) + "sim:run()\nsim:series('kee')\n"), ErrorKind::Script),
              Contains("no series 'kee' was recorded (none known)"));
 }
 

@@ -80,6 +80,8 @@ DeckOutcome run_deck(const std::string& path, const DeckOptions& options) {
   cfg.dry_run = options.dry_run;
   cfg.out_dir = options.out_dir;
   cfg.sandbox = options.sandbox;
+  cfg.max_particles = options.max_particles;
+  cfg.max_memory_mb = options.max_memory_mb;
   // Relative deck paths are relative to the source tree, as in the messages.
   const fs::path cwd = fs::current_path();
   fs::current_path(SPHLUA_SOURCE_DIR);

@@ -39,6 +39,8 @@ struct DeckOptions {
   bool dry_run = false;
   std::string out_dir;  // empty: the engine writes nothing
   sphlua::lua::SandboxConfig sandbox;
+  double max_particles = 0;  // --max-particles (0: not given)
+  double max_memory_mb = 0;  // --max-memory (0: not given)
 };
 
 inline DeckOptions with(std::vector<std::pair<std::string, std::string>> overrides) {
