@@ -32,3 +32,5 @@ if(SPHLUA_DIR_TESTS)
 endif()
 # Faults: guards, checkpoint/restart, output faults (tests/faults/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/faults/faults.cmake)
+# Decks and command lines meant to break sphlua (tests/hostile/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile.cmake)

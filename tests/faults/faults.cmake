@@ -22,3 +22,11 @@ set_tests_properties(
   "faults: SIGKILL mid-run, --restart continues bitwise; other deck, parameters, damaged files refused"
   "faults: runs killed while writing output leave readable snapshots"
   PROPERTIES RUN_SERIAL TRUE)  # they time kills; a parallel heavy test would only slow them
+
+# SIGINT and SIGTERM for real: a graceful stop (exit 6, checkpoint, final
+# snapshot, summary "interrupted"), a second signal that ends the process at
+# once, and signals outside a run (interrupt.py).
+add_test(NAME "faults: SIGINT/SIGTERM stop after the step with a checkpoint, the last snapshot and the summary"
+  COMMAND ${SPHLUA_H5PY_PYTHON} ${FAULTS}/interrupt.py $<TARGET_FILE:sphlua> ${FOUT}/interrupt)
+set_tests_properties("faults: SIGINT/SIGTERM stop after the step with a checkpoint, the last snapshot and the summary"
+  PROPERTIES RUN_SERIAL TRUE)

@@ -1,0 +1,5 @@
+-- expect: 2
+-- deck: none
+-- args: {dir}
+-- stderr: cannot (open|read)
+-- The deck named on the command line is a directory.

@@ -1,0 +1,2 @@
+-- expect: 0
+-- A deck that declares nothing runs nothing, and writes no summary.

@@ -1,0 +1,4 @@
+-- expect: 1
+-- stderr: stack overflow
+local function f(n) return f(n + 1) + 1 end
+f(1)
