@@ -131,7 +131,7 @@ def load_cached(run):
             meta = json.load(f)
     except (OSError, ValueError):
         return False
-    if not same_params(s, run.params):
+    if not same_params(s, run.params) or s.get("status") == "running":  # "running": a run that was killed
         return False
     run.summary, run.cpu_s, run.returncode, run.cached = s, meta.get("cpu_s"), meta.get("returncode"), True
     return True
