@@ -449,7 +449,7 @@ SandboxMarker read_sandbox_marker(const std::string& source) {
   auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
   auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
   SandboxMarker out;
-  bool header = true;  // still in the leading lines: "#!", blank lines and "--" comments
+  bool header = true;  // still before any code: a "#!" line, blank lines and "--" comments
   int number = 0;
   while (!s.empty() || number == 0) {
     const auto end = s.find('\n');

@@ -180,8 +180,8 @@ void validate(const SceneSpec& s) {
     if (len > 0 && len < static_cast<int>(sizeof at)) std::snprintf(at + len, sizeof at - static_cast<std::size_t>(len), ")");
     require(false, "shape",
             "body '" + b.name + "': " + std::to_string(c->count) + " particle(s) coincide with particles of body '" + a.name +
-                "' (closer than 1 % of the smaller spacing; the first, particle " + std::to_string(c->particle_b) +
-                ", at x = " + at +
+                "', closer than 1 % of the smaller spacing (the first: particle " + std::to_string(c->particle_b) +
+                " at x = " + at +
                 "): the two bodies overlap. Move one of them, or make them one body (sph.union) if they are one piece");
   }
   require(std::isfinite(s.guards.max_speed) && s.guards.max_speed >= 0, "max_speed", "max_speed must be > 0");

@@ -11,12 +11,14 @@
 2. SIGTERM during a run without checkpoints (slow_steps.lua): exit 6, the
    final snapshot of the stopping step, the series, the summary.
 3. A second signal during the graceful stop ends the process at once (it
-   dies of the signal); what is on disk stays readable.
+   dies of the signal); what is on disk stays readable, and summary.json
+   says "running" (the run recorded no end), not an earlier run's status.
 4. SIGINT in the deck's build phase (a Lua loop), and after its run: exit 6
    within a second, naming the deck line.
 """
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -78,11 +80,13 @@ def checkpoints(out):
 
 
 def main(exe, work):
-    os.makedirs(work, exist_ok=True)
+    shutil.rmtree(work, ignore_errors=True)  # an earlier run's checkpoints would be waited for
+    os.makedirs(work)
 
     # 1. SIGINT, with checkpoints, then --restart from the one it wrote.
     out = os.path.join(work, "sigint")
-    proc = start(exe, "impact2d.lua", out, "keep=100")
+    short = ["t_end=4e-6", "every=4e-7", "snapshots=4", "keep=100"]  # a fifth of the deck's run: cheap
+    proc = start(exe, "impact2d.lua", out, *short)
     wait_for(lambda: len(checkpoints(out)) >= 2, proc, "two checkpoints")
     t_sent = time.time()
     proc.send_signal(signal.SIGINT)
@@ -102,7 +106,7 @@ def main(exe, work):
     snaps = snapshots(out, "impact")
     if snaps[-1][0] != step:
         fail(f"the last snapshot is of step {snaps[-1][0]}, the run stopped at {step}")
-    r = subprocess.run([exe, os.path.join(HERE, "impact2d.lua"), "--out", out, "--restart", ckpt, "keep=100"],
+    r = subprocess.run([exe, os.path.join(HERE, "impact2d.lua"), "--out", out, "--restart", ckpt, *short],
                        capture_output=True, text=True)
     if r.returncode != 0:
         fail(f"restart from the interrupt's checkpoint: exit {r.returncode}: {r.stderr}")
@@ -117,16 +121,16 @@ def main(exe, work):
     # 2. SIGTERM, no checkpoints.
     out = os.path.join(work, "sigterm")
     proc = start(exe, "slow_steps.lua", out)
-    wait_for(lambda: summary(out).get("status") == "running" and os.path.exists(os.path.join(out, "slow.h5")),
-             proc, "the run")
-    time.sleep(0.2)
+    snap_dir = os.path.join(out, "slow_snapshots")
+    wait_for(lambda: os.path.isdir(snap_dir) and len([f for f in os.listdir(snap_dir) if f.endswith(".h5")]) >= 2,
+             proc, "the second snapshot")  # some steps into the run
     proc.send_signal(signal.SIGTERM)
     code, _, err = finish(proc)
     if code != 6 or "interrupted by SIGTERM" not in err or "the deck writes no checkpoints" not in err:
         fail(f"SIGTERM: exit {code}: {err}")
     s = summary(out)
     snaps = snapshots(out, "slow")
-    if s.get("status") != "interrupted" or snaps[-1][0] != s["steps"] or s["steps"] >= 200 or checkpoints(out):
+    if s.get("status") != "interrupted" or snaps[-1][0] != s["steps"] or not 0 < s["steps"] < 200 or checkpoints(out):
         fail(f"SIGTERM: summary {s.get('status')} at {s.get('steps')}, last snapshot {snaps[-1]}")
     if "done" in s.get("metrics", {}):
         fail("the deck went on after the interrupted run")
@@ -145,7 +149,9 @@ def main(exe, work):
     if code != -signal.SIGINT:
         fail(f"second SIGINT: exit {code}, expected death by SIGINT: {err}")
     snapshots(out, "slow")  # readable
-    print("second SIGINT: died of SIGINT, output readable")
+    if summary(out).get("status") != "running":  # the start marker: no end was recorded
+        fail(f"after death by SIGINT the summary says {summary(out).get('status')!r}, not 'running'")
+    print("second SIGINT: died of SIGINT, output readable, summary still 'running'")
 
     # 4. Outside a run: the build phase, and after the run.
     for phase, words in (("build", "slow_steps.lua:7: interrupted by SIGINT"), ("after", "slow_steps.lua:21: interrupted by SIGINT")):

@@ -129,7 +129,7 @@ sim:run()
   CHECK(r.kind == ErrorKind::Option);
   CHECK_THAT(r.message, Contains("overlap.lua:5: option 'shape': body 'punch': 12 particle(s) coincide with particles "
                                  "of body 'plate' (added at "));
-  CHECK_THAT(r.message, Contains("overlap.lua:4)"));
+  CHECK_THAT(r.message, Contains("overlap.lua:4), closer than 1 % of the smaller spacing"));
 }
 
 TEST_CASE("messages: error(nil) in a callback still says where", "[messages]") {

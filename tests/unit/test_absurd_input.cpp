@@ -152,7 +152,7 @@ TEST_CASE("absurd: coincident particles of two bodies are refused, naming both",
   s.bodies.push_back(block("punch", {17e-3, 6e-3, 0}, {27e-3, 16e-3, 0}, dx));
   const std::string e = scene_error(s);
   CHECK_THAT(e, Contains("shape: body 'punch': 12 particle(s) coincide with particles of body 'plate'"));
-  CHECK_THAT(e, Contains("the first, particle 0, at x = (0.0175, 0.0065)"));
+  CHECK_THAT(e, Contains("closer than 1 % of the smaller spacing (the first: particle 0 at x = (0.0175, 0.0065))"));
   // Touching, not overlapping: accepted (sites a whole spacing apart across the face).
   s.bodies[1] = block("punch", {5e-3, 10e-3, 0}, {15e-3, 20e-3, 0}, dx);
   CHECK(scene_error(s).empty());

@@ -1,5 +1,5 @@
 -- expect: 2
--- stderr: 7: option 'shape': body 'copy': 40 particle\(s\) coincide with particles of body 'bar' \(added at .*17_coincident_bodies.lua:6\)
+-- stderr: 7: option 'shape': body 'copy': 40 particle\(s\) coincide with particles of body 'bar' \(added at .*17_coincident_bodies.lua:6\), closer than 1 %
 -- The same body added twice under two names.
 local al = sph.material{ name = "al", rho0 = 2700, eos = { kind = "linear", K = 70e9 } }
 local sim = sph.simulation{ dim = 1, max_steps = 5 }
