@@ -7,5 +7,5 @@ foreach(case IN LISTS SPHLUA_HOSTILE_CASES)
   get_filename_component(name ${case} NAME_WE)
   add_test(NAME "hostile: ${name}"
     COMMAND ${Python3_EXECUTABLE} ${HOSTILE}/run_case.py $<TARGET_FILE:sphlua> ${case} ${CMAKE_BINARY_DIR}/test-out/hostile)
-  set_tests_properties("hostile: ${name}" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" LABELS hostile)
+  set_tests_properties("hostile: ${name}" PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" LABELS "deck;hostile")
 endforeach()
