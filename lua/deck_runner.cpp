@@ -1,5 +1,6 @@
 #include "deck_runner.hpp"
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -15,12 +16,21 @@ namespace sphlua::lua {
 namespace {
 
 // "file:line: " of the innermost Lua function on the stack, for an error
-// whose value carries no position (error(nil), error({}), error("x", 0)).
-std::string innermost_lua_site(lua_State* L) {
+// whose value carries no position (error(nil), error({}), error("", 0)).
+// In a fixed buffer: the Lua calls after it may raise (longjmp) and must not
+// skip a C++ destructor.
+struct Site {
+  char text[LUA_IDSIZE + 32] = "";
+};
+Site innermost_lua_site(lua_State* L) {
+  Site site;
   lua_Debug ar;
   for (int level = 1; lua_getstack(L, level, &ar); ++level)
-    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0) return std::string(ar.short_src) + ":" + std::to_string(ar.currentline) + ": ";
-  return {};
+    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0) {
+      std::snprintf(site.text, sizeof site.text, "%s:%d: ", ar.short_src, ar.currentline);
+      break;
+    }
+  return site;
 }
 
 }  // namespace
@@ -28,12 +38,17 @@ std::string innermost_lua_site(lua_State* L) {
 int traceback_handler(lua_State* L) {
   if (lua_touserdata(L, 1) == &dry_run_sentinel) return 1;  // not an error
   const char* message = lua_tostring(L, 1);
-  if (message && !*message) message = lua_pushfstring(L, "%s(empty error message)", innermost_lua_site(L).c_str());
+  if (message && !*message) {
+    const Site site = innermost_lua_site(L);
+    message = lua_pushfstring(L, "%s(empty error message)", site.text);
+  }
   if (!message) {
-    if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING)
+    if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) {
       message = lua_tostring(L, -1);
-    else
-      message = lua_pushfstring(L, "%s(error object is a %s value)", innermost_lua_site(L).c_str(), luaL_typename(L, 1));
+    } else {
+      const Site site = innermost_lua_site(L);
+      message = lua_pushfstring(L, "%s(error object is a %s value)", site.text, luaL_typename(L, 1));
+    }
   }
   // Errors raised by the binding are complete (file:line of the deck call and
   // what is wrong); a traceback would only bury them.
