@@ -13,6 +13,7 @@ add_library(sphlua_lua STATIC
   geometry.cpp
   handles.cpp
   hooks.cpp
+  interrupt.cpp
   lua_values.cpp
   materials.cpp
   model_list.cpp
@@ -21,6 +22,7 @@ add_library(sphlua_lua STATIC
   params.cpp
   sandbox.cpp
   planes.cpp
+  resources.cpp
   simulation_binding.cpp
   step_view.cpp
   suggest.cpp

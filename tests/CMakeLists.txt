@@ -54,3 +54,6 @@ set_tests_properties(
   "deck: plate (coarse, gradient correction), correction off"
   "deck: plate (coarse, gradient correction), correction conservative"
   PROPERTIES LABELS slow)
+
+# Decks and command lines meant to break sphlua (tests/hostile/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile.cmake)
