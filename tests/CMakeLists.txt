@@ -20,6 +20,9 @@ endif()
 # Deck-level regression tests (run the executable on decks).
 include(${CMAKE_CURRENT_SOURCE_DIR}/regression/decks.cmake OPTIONAL)
 
+# Exact solutions of tools/exact/ and the snapshot measurement.
+include(${CMAKE_CURRENT_SOURCE_DIR}/regression/exact.cmake)
+
 # The accuracy-against-cost study, --quick (tools/study.py).
 include(${CMAKE_CURRENT_SOURCE_DIR}/regression/study.cmake)
 
