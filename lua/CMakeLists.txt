@@ -3,6 +3,8 @@
 add_library(sphlua_lua STATIC
   api.cpp
   bodies.cpp
+  body_lattice.cpp
+  body_state.cpp
   checkpoint_binding.cpp
   boundary.cpp
   context.cpp

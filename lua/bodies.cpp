@@ -1,10 +1,12 @@
-// sim:body{ name, material, shape, dx, velocity, fixed, origin }: fills a body
-// with the lattice points of its shape and gives them their initial velocity.
+// sim:body{ name, material, shape, dx, lattice, velocity, rho, e, p, T, fixed,
+// origin, order }: fills a body with the lattice points of its shape and
+// gives them their initial velocity and thermodynamic state.
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "bindings.hpp"
+#include "body_options.hpp"
 #include "boundary.hpp"
 #include "context.hpp"
 #include "convert.hpp"
@@ -85,6 +87,8 @@ int sim_body(lua_State* L) {
   // fixed pseudo-random permutation of it (benchmarks and tests of
   // reorder_every; the deck's results do not depend on it beyond round-off).
   const bool shuffled = opt.choice<bool>("order", {{"lattice", false}, {"shuffled", true}}).value_or(false);
+  const LatticeSpec lattice = read_lattice(opt, dim, body.dx);
+  const MaterialSpec& material_spec = ctx.materials.at(static_cast<std::size_t>(material.id)).spec;
 
   Vec3 velocity{0, 0, 0};
   int velocity_fn = 0;
@@ -100,18 +104,21 @@ int sim_body(lua_State* L) {
       opt.fail("velocity", fmt::format("must be an array of 1 to {} numbers or a function(x, y, z), got {}", dim, got));
     }
   }
+  // Read after velocity: their functions stay on the stack above its function.
+  const StateOptions state = read_state(opt, L, material_spec);
   opt.finish();  // before the fill: a typo must not wait for a million predicate calls
   if (const Sandbox* sandbox = Sandbox::of(L)) {
     const Bounds b = shape.shape->bounds();
     double sites = 1;  // lattice sites the fill tests, within one per axis
     for (int d = 0; d < dim; ++d) sites *= std::floor((b.hi[d] - b.lo[d]) / body.dx) + 2;
+    sites *= std::pow(body.dx, dim) / lattice_site_volume(lattice.kind, dim, body.dx);
     sandbox->check_particles(sites, where(L) + "sim:body: body '" + body.name + "': ");
   }
 
   {
     ActiveThread active(ctx, L);  // predicate shapes call back into Lua on this thread
     ctx.callback_error.clear();
-    body.x = origin ? lattice_fill(*shape.shape, dim, body.dx, *origin) : lattice_fill(*shape.shape, dim, body.dx);
+    body.x = lattice_fill(*shape.shape, dim, lattice, origin ? *origin : shape.shape->bounds().lo);
   }
   if (!ctx.callback_error.empty()) {
     const std::string error = std::move(ctx.callback_error);
@@ -127,6 +134,12 @@ int sim_body(lua_State* L) {
     velocities_from_function(L, velocity_fn, body, dim, opt);
   else
     body.v.assign(body.x.size(), velocity);
+  evaluate_state(L, state, material_spec, body, opt);
+  if (lattice.kind != LatticeKind::Cubic) {
+    body.site_volume = lattice_site_volume(lattice.kind, dim, body.dx);
+    body.h_spacing = lattice_equivalent_spacing(lattice.kind, dim, body.dx);
+  }
+  body.rotated_lattice = lattice.rotated || lattice.kind != LatticeKind::Cubic;
   body.material = material_slot(ctx, sim, material.id);
 
   const int index = static_cast<int>(sim.scene.bodies.size());

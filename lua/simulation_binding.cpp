@@ -224,7 +224,17 @@ SceneSpec take_scene(SimState& sim) {
   std::vector<BodySpec> bodies = std::move(sim.scene.bodies);
   sim.scene.bodies.clear();
   SceneSpec scene = sim.scene;
-  for (const BodySpec& b : bodies) sim.scene.bodies.push_back({b.name, b.material, b.dx, {}, {}, b.fixed});
+  for (const BodySpec& b : bodies) {  // everything but the per-particle arrays
+    BodySpec kept;
+    kept.name = b.name;
+    kept.material = b.material;
+    kept.dx = b.dx;
+    kept.fixed = b.fixed;
+    kept.site_volume = b.site_volume;
+    kept.h_spacing = b.h_spacing;
+    kept.rotated_lattice = b.rotated_lattice;
+    sim.scene.bodies.push_back(std::move(kept));
+  }
   scene.bodies = std::move(bodies);
   return scene;
 }

@@ -120,13 +120,21 @@ struct PlaneSpec {
   double friction = 0.0;
 };
 
+// Mass and smoothing length come from the lattice (geometry/lattice.hpp):
+// m = rho x site_volume, h = hdx x h_spacing. The defaults (0) are the cubic
+// lattice's dx^dim and dx.
 struct BodySpec {
   std::string name;
   int material = 0;              // index into SceneSpec::materials
-  double dx = 0.0;               // lattice spacing: mass = rho0 dx^dim, h = hdx dx
+  double dx = 0.0;               // lattice (nearest-neighbour) spacing
   std::vector<Vec3> x;           // particle positions (components beyond dim are 0)
   std::vector<Vec3> v;           // initial velocities, same length as x
   bool fixed = false;            // prescribed motion: velocity stays v, not integrated
+  double site_volume = 0.0;      // volume per lattice site; 0: dx^dim
+  double h_spacing = 0.0;        // spacing h scales with; 0: dx
+  bool rotated_lattice = false;  // sites at any distance from a face (the plane check's advice)
+  std::vector<double> rho;       // initial density per particle; empty: the material's rho0
+  std::vector<double> e;         // initial specific internal energy per particle; empty: 0
 };
 
 struct OutputSpec {

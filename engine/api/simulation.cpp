@@ -121,6 +121,12 @@ void validate(const SceneSpec& s) {
     require(std::isfinite(b.dx) && b.dx > 0, "dx", who + "dx must be > 0");
     require(!b.x.empty(), "shape", who + "the shape holds no particle at this dx");
     require(b.v.size() == b.x.size(), "velocity", who + "one velocity per particle");
+    require(std::isfinite(b.site_volume) && b.site_volume >= 0, "lattice", who + "the site volume must be >= 0 (0: dx^dim)");
+    require(std::isfinite(b.h_spacing) && b.h_spacing >= 0, "lattice", who + "the h spacing must be >= 0 (0: dx)");
+    require(b.rho.empty() || b.rho.size() == b.x.size(), "rho", who + "one initial density per particle (or none)");
+    require(b.e.empty() || b.e.size() == b.x.size(), "e", who + "one initial internal energy per particle (or none)");
+    for (double r : b.rho) require(std::isfinite(r) && r > 0, "rho", who + "the initial density must be > 0");
+    for (double e : b.e) require(std::isfinite(e) && e >= 0, "e", who + "the initial internal energy must be >= 0");
     // A particle on (or behind) a mirror plane coincides with its own ghost
     // image: W(0) in its density from the first step, and a wall row that
     // the plane holds within microns of itself (measured: the effects bench
@@ -141,12 +147,16 @@ void validate(const SceneSpec& s) {
       }
       char where[96];
       std::snprintf(where, sizeof where, "the nearest %s %.3g m", nearest < 0 ? "behind it by" : "at", std::abs(nearest));
+      const std::string fix =
+          b.rotated_lattice
+              ? "A rotated or close-packed lattice puts sites at any distance from a face: start the shape a quarter "
+                "spacing (or more) off the plane"
+              : "Lattice sites are origin + (k + 1/2) dx: for a face on the plane leave origin unset (the shape's "
+                "lower bound), or move it by half a spacing";
       require(close == 0, "origin",
               who + std::to_string(close) + " particle(s) start within a quarter spacing of plane '" + pl.name +
-                  "' or behind it (" + where +
-                  "): a particle on a mirror plane coincides with its own ghost image. Lattice sites are origin + "
-                  "(k + 1/2) dx: for a face on the plane leave origin unset (the shape's lower bound), or move it by "
-                  "half a spacing");
+                  "' or behind it (" + where + "): a particle on a mirror plane coincides with its own ghost image. " +
+                  fix);
     }
     if (s.guards.domain_given)
       for (std::size_t i = 0; i < b.x.size(); ++i)

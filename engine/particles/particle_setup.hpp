@@ -1,7 +1,10 @@
 // The particles of a scene's bodies, in body order: each body's lattice
-// sites with its material's reference density, mass rho0 dx^D, h = hdx dx,
-// its initial velocities, and a stable id (the build order). The scene's own
-// copies of the sites are released once the particles hold them.
+// sites with its initial density (the material's rho0 unless the body gives
+// one per particle), mass rho x the lattice's site volume (dx^D for the
+// cubic lattice), h = hdx x the lattice's equivalent spacing (dx for the
+// cubic lattice; geometry/lattice.hpp), its initial velocities and internal
+// energies, and a stable id (the build order). The scene's own copies of the
+// per-particle arrays are released once the particles hold them.
 #pragma once
 #include <cmath>
 #include <vector>
@@ -22,13 +25,16 @@ void fill_particles(Particles<D>& P, SceneSpec& scene, const FieldSet& fields, s
   for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
     const auto& body = scene.bodies[b];
     const auto& mat = scene.materials[body.material];
-    const Real vol = std::pow(body.dx, D);
+    const Real vol = body.site_volume > 0 ? body.site_volume : std::pow(body.dx, D);
+    const Real spacing = body.h_spacing > 0 ? body.h_spacing : body.dx;
     for (std::size_t q = 0; q < body.x.size(); ++q, ++k) {
       for (int d = 0; d < D; ++d) { P.x[k][d] = body.x[q][d]; P.v[k][d] = body.v[q][d]; }
-      P.rho[k] = mat.rho0;
+      // m = rho V_site: the particle's volume m / rho is its site's at any initial density
+      P.rho[k] = body.rho.empty() ? mat.rho0 : body.rho[q];
       P.rho0[k] = mat.rho0;
-      P.m[k] = mat.rho0 * vol;
-      P.h[k] = scene.hdx * body.dx;
+      P.m[k] = P.rho[k] * vol;
+      if (!body.e.empty()) P.e[k] = body.e[q];
+      P.h[k] = scene.hdx * spacing;
       P.body[k] = static_cast<int>(b);
       P.material[k] = body.material;
       P.fixed[k] = body.fixed ? 1 : 0;
@@ -42,6 +48,8 @@ void fill_particles(Particles<D>& P, SceneSpec& scene, const FieldSet& fields, s
   for (auto& body : scene.bodies) {
     std::vector<Vec3>().swap(body.x);
     std::vector<Vec3>().swap(body.v);
+    std::vector<double>().swap(body.rho);
+    std::vector<double>().swap(body.e);
   }
 }
 
