@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""Sod's shock tube (decks/sod.lua) over resolution and dissipation options:
+L1 errors of density, velocity and pressure, the shock position error, and
+the observed convergence order of the density error, in one table.
+
+  tools/sod_table.py [--exe build/sphlua] [--out results/sod] [--jobs 2]
+                     [--n 200,400,800,1600] [name=value ...]
+
+Each row's metrics are the deck's own (its Lua Riemann solver; checked
+against tools/exact by tests/regression/check_sod.py). Writes OUT/table.md
+and OUT/runs.csv; runs live in OUT/runs/<name>/ (a run with a summary.json
+is not run again; only summary.json is kept in git)."""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DECK = os.path.join(ROOT, "decks", "sod.lua")
+
+# label, deck parameters
+VARIANTS = [
+    ("AV (alpha 1, beta 2), hdx 2.5 [deck default]", []),
+    ("AV, hdx 1.3 (the engine's default)", ["hdx=1.3"]),
+    ("AV, equal mass", ["setup=equal-mass"]),
+    ("AV + correction (paper)", ["correction=shaw-reid", "form=paper"]),
+    ("AV + correction, conservative", ["correction=shaw-reid", "form=conservative"]),
+    ("AV, Morris-Monaghan switch", ["switch=morris-monaghan"]),
+]
+
+
+def run(exe, out, label, params, n, extra):
+    args = [f"n={n}", *params, *extra]
+    name = "_".join(a.replace("=", "-") for a in args)
+    d = os.path.join(out, "runs", name)
+    summary = os.path.join(d, "summary.json")
+    if not os.path.exists(summary):
+        t0 = time.time()
+        subprocess.run([exe, DECK, *args, "snapshots=1", "--out", d], capture_output=True, text=True)
+        print(f"  {name}: {time.time() - t0:.1f} s", flush=True)
+    with open(summary) as f:
+        s = json.load(f)
+    row = {"variant": label, "n": n, "ok": s.get("status") == "ok", "command": "sphlua decks/sod.lua " + " ".join(args)}
+    if row["ok"]:
+        m = s["metrics"]
+        row.update({k: m[k] for k in ("l1_rho_rel", "l1_u", "l1_p", "shock_position_err")})
+        row["steps"], row["wall_s"] = s["steps"], s["wall_time_s"]
+    else:
+        row["error"] = s.get("error", "failed")
+    return row
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "sphlua"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "results", "sod"))
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--n", default="200,400,800,1600")
+    a, extra = ap.parse_known_args(argv)
+    ns = [int(x) for x in a.n.split(",")]
+    jobs = [(label, params, n) for label, params in VARIANTS for n in ns]
+    os.makedirs(a.out, exist_ok=True)
+    with ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        rows = list(pool.map(lambda j: run(a.exe, a.out, *j, extra), jobs))
+    # observed order of the density error between successive resolutions
+    for label, _ in VARIANTS:
+        mine = [r for r in rows if r["variant"] == label and r["ok"]]
+        for lo, hi in zip(mine, mine[1:]):
+            hi["order"] = math.log(lo["l1_rho_rel"] / hi["l1_rho_rel"]) / math.log(hi["n"] / lo["n"])
+    cols = ["variant", "n", "ok", "l1_rho_rel", "l1_u", "l1_p", "shock_position_err", "order", "steps", "wall_s", "command"]
+    with open(os.path.join(a.out, "runs.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    L = ["# Sod's shock tube: errors against the exact solution", "",
+         f"Made by `tools/sod_table.py` on {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}"
+         + (f" (extra: {' '.join(extra)})" if extra else "") + ". decks/sod.lua (gamma 1.4, (1, 0, 1) | "
+         "(0.125, 0, 0.1), t = 0.2, equal spacing unless noted, mirror walls at the tube's ends). L1 errors are "
+         "volume-weighted means over the tube [-0.5, 0.5]; the density's is relative to the left state "
+         "(rho = 1), the others are absolute. Shock position error over the domain length (1). Order: "
+         "observed order of the L1 density error from the resolution above. Target at n = 400: L1 density "
+         "< 1 %, |shock error| < 1 %.", "",
+         "| variant | n | L1 rho / rho_L | L1 u | L1 p | shock error / L | order |", "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        if not r["ok"]:
+            L.append(f"| {r['variant']} | {r['n']} | failed: {r['error'][:80]} | | | | |")
+            continue
+        o = f"{r['order']:.2f}" if "order" in r else "-"
+        L.append(f"| {r['variant']} | {r['n']} | {100 * r['l1_rho_rel']:.3f} % | {r['l1_u']:.4f} | {r['l1_p']:.4f} | "
+                 f"{100 * r['shock_position_err']:+.3f} % | {o} |")
+    L += ["", "Commands:", ""] + [f"    {r['command']}" for r in rows]
+    with open(os.path.join(a.out, "table.md"), "w") as f:
+        f.write("\n".join(L) + "\n")
+    print(f"wrote {a.out}/table.md and runs.csv")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
