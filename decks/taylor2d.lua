@@ -8,9 +8,15 @@
 --   sphlua decks/taylor2d.lua dx=0.00019 --progress
 --   sphlua decks/taylor2d.lua friction=0.3      Coulomb friction on the wall
 --   sphlua decks/taylor2d.lua planar=plane-stress   a thin sheet instead of a slab
+--   sphlua decks/taylor2d.lua rotation=30    the lattice turned by 30 degrees
+--   sphlua decks/taylor2d.lua lattice=hexagonal rotation=45
 --
 -- The wall is a mirror plane at y = 0 (a frictionless rigid wall is a
--- symmetry plane); the bar's first row sits half a spacing above it.
+-- symmetry plane); the bar's first row sits half a spacing above it. A
+-- rotated or hexagonal lattice has sites at any distance from the bar's
+-- face: its bar starts 0.3 dx above the wall (clear of the plane check's
+-- dx/4), the same length and width. tools/lattice_taylor.py measures how
+-- the final shape depends on the lattice (results/lattice_rotation/).
 
 local p = sph.params{
   W = 0.0076, L = 0.0254, dx = 0.000384848,
@@ -26,6 +32,8 @@ local p = sph.params{
   planar = "plane-strain",   -- | "plane-stress"
   gradient_correction = false,  -- Randles-Libersky correction of the velocity gradient
   cfl = 0.3,
+  lattice = "square",        -- | "hexagonal"
+  rotation = 0.0,            -- lattice rotation [degrees]
   t_end = 8e-5,
   snapshots = 20,
 }
@@ -51,8 +59,11 @@ local dx = p.dx
 -- arange(4 dx, L + 4 dx, dx) along it
 local nx = math.ceil((p.W + dx) / dx - 1e-9)
 local ny = math.ceil(p.L / dx - 1e-9)
+local default_lattice = p.lattice == "square" and p.rotation == 0
+local lift = default_lattice and 0 or 0.3 * dx
 local bar = sim:body{ name = "bar", material = steel, dx = dx,
-  shape = sph.rectangle{ min = { -p.W / 2 - dx / 2, 0 }, max = { -p.W / 2 + (nx - 0.5) * dx, ny * dx } },
+  shape = sph.rectangle{ min = { -p.W / 2 - dx / 2, lift }, max = { -p.W / 2 + (nx - 0.5) * dx, ny * dx + lift } },
+  lattice = not default_lattice and { kind = p.lattice, rotation = p.rotation } or nil,
   velocity = { 0, -p.v0 } }
 sim:plane{ name = "wall", point = { 0, 0 }, normal = { 0, 1 }, kind = "free-slip", friction = p.friction }
 
