@@ -25,7 +25,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DECK = os.path.join(ROOT, "decks", "taylor2d.lua")
+DECK = "decks/taylor2d.lua"  # run from ROOT: summary.json names the deck relative to the tree
 
 
 BANDS = (1, 2, 3)
@@ -56,7 +56,7 @@ def run_one(exe, out, kind, rot, dx, extra):
     have_snapshot = os.path.isdir(os.path.join(d, "taylor2d_snapshots"))
     if not os.path.exists(summary) or not (os.path.exists(shape) or have_snapshot):
         t0 = time.time()
-        r = subprocess.run(args, capture_output=True, text=True)
+        r = subprocess.run(args, capture_output=True, text=True, cwd=ROOT)
         if r.returncode != 0:
             return {"name": name, "kind": kind, "rotation": rot, "dx": dx, "ok": False,
                     "error": (r.stdout + r.stderr).strip().splitlines()[-1:], "command": " ".join(args[1:])}
@@ -86,6 +86,7 @@ def main(argv=None):
     ap.add_argument("--rotations", default="0,30,45")
     ap.add_argument("--dx", default="0.000384848,0.000192424")
     a, extra = ap.parse_known_args(argv)
+    a.exe, a.out = os.path.abspath(a.exe), os.path.abspath(a.out)  # the runs start in ROOT
     kinds = a.kinds.split(",")
     rots = [float(r) for r in a.rotations.split(",")]
     dxs = [float(x) for x in a.dx.split(",")]

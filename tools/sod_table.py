@@ -21,7 +21,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DECK = os.path.join(ROOT, "decks", "sod.lua")
+DECK = "decks/sod.lua"  # run from ROOT: summary.json names the deck relative to the tree
 
 # label, deck parameters
 VARIANTS = [
@@ -41,7 +41,7 @@ def run(exe, out, label, params, n, extra):
     summary = os.path.join(d, "summary.json")
     if not os.path.exists(summary):
         t0 = time.time()
-        subprocess.run([exe, DECK, *args, "snapshots=1", "--out", d], capture_output=True, text=True)
+        subprocess.run([exe, DECK, *args, "snapshots=1", "--out", d], capture_output=True, text=True, cwd=ROOT)
         print(f"  {name}: {time.time() - t0:.1f} s", flush=True)
     with open(summary) as f:
         s = json.load(f)
@@ -62,6 +62,7 @@ def main(argv=None):
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--n", default="200,400,800,1600")
     a, extra = ap.parse_known_args(argv)
+    a.exe, a.out = os.path.abspath(a.exe), os.path.abspath(a.out)  # the runs start in ROOT
     ns = [int(x) for x in a.n.split(",")]
     jobs = [(label, params, n) for label, params in VARIANTS for n in ns]
     os.makedirs(a.out, exist_ok=True)
