@@ -16,7 +16,7 @@ LatticeKind kind_named(OptionReader& opt, const char* key, int dim) {
 
 // 2-D: degrees, counter-clockwise. 3-D: { axis = {x, y, z}, angle = degrees }
 // or { ax, ay, az } (about the fixed x, then y, then z axis).
-Mat3 read_rotation(OptionReader& t, int dim) {
+Rotation read_rotation(OptionReader& t, int dim) {
   lua_State* L = t.state();
   const int type = t.type("rotation");
   if (dim == 2) {
@@ -33,7 +33,7 @@ Mat3 read_rotation(OptionReader& t, int dim) {
     t.fail("rotation", "in 3-D is { axis = { x, y, z }, angle = degrees } or { ax, ay, az } (degrees about the "
                        "fixed x, then y, then z axis)");
   OptionReader r = t.table("rotation");
-  Mat3 m;
+  Rotation m;
   if (r.given("axis") || r.given("angle")) {
     const auto axis = r.vector("axis", 3);
     if (!axis) r.fail("axis", "is required with angle (a vector { x, y, z })");

@@ -42,13 +42,14 @@ class Shape;
 
 enum class LatticeKind { Cubic, Hexagonal, Fcc, Hcp };
 
-// Row-major 3 x 3 rotation: world = R * lattice.
-using Mat3 = std::array<Vec3, 3>;
+// Row-major 3 x 3 rotation matrix: world = R * lattice (not core/types.hpp's Mat3,
+// which is Eigen's: geometry stays free of Eigen).
+using Rotation = std::array<Vec3, 3>;
 
 struct LatticeSpec {
   LatticeKind kind = LatticeKind::Cubic;
   double dx = 0.0;         // nearest-neighbour spacing
-  Mat3 rotation{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  Rotation rotation{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
   bool rotated = false;    // false: the identity (the axis-aligned fill of the default)
 };
 
@@ -57,12 +58,12 @@ struct LatticeSpec {
 double cos_degrees(double degrees);
 double sin_degrees(double degrees);
 // Counter-clockwise in the x-y plane.
-Mat3 rotation_2d(double degrees);
+Rotation rotation_2d(double degrees);
 // About `axis` (any length > 0) by `degrees`, right-handed (Rodrigues).
-Mat3 rotation_axis_angle(const Vec3& axis, double degrees);
+Rotation rotation_axis_angle(const Vec3& axis, double degrees);
 // About the fixed x axis by ax, then y by ay, then z by az: R = Rz Ry Rx.
-Mat3 rotation_xyz(double ax, double ay, double az);
-bool is_identity(const Mat3& r);
+Rotation rotation_xyz(double ax, double ay, double az);
+bool is_identity(const Rotation& r);
 
 // "cubic" | "hexagonal" | "fcc" | "hcp"; the deck's word for cubic in 2-D is "square".
 const char* lattice_kind_name(LatticeKind kind, int dim);

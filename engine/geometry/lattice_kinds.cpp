@@ -51,8 +51,8 @@ Geometry geometry(LatticeKind kind, double dx) {
   return {dx, dx, dx, kind};
 }
 
-Mat3 multiply(const Mat3& a, const Mat3& b) {
-  Mat3 c{};
+Rotation multiply(const Rotation& a, const Rotation& b) {
+  Rotation c{};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
       double s = 0;
@@ -82,32 +82,32 @@ double sin_degrees(double degrees) {
   return std::sin(a * kPi / 180.0);
 }
 
-Mat3 rotation_2d(double degrees) {
+Rotation rotation_2d(double degrees) {
   const double c = cos_degrees(degrees), s = sin_degrees(degrees);
-  return Mat3{{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
+  return Rotation{{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
 }
 
-Mat3 rotation_axis_angle(const Vec3& axis, double degrees) {
+Rotation rotation_axis_angle(const Vec3& axis, double degrees) {
   const double n = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
   if (!(n > 0) || !std::isfinite(n)) throw std::invalid_argument("rotation axis must be a non-zero, finite vector");
   const Vec3 k{axis[0] / n, axis[1] / n, axis[2] / n};
   const double c = cos_degrees(degrees), s = sin_degrees(degrees), t = 1 - c;
-  return Mat3{{{c + t * k[0] * k[0], t * k[0] * k[1] - s * k[2], t * k[0] * k[2] + s * k[1]},
+  return Rotation{{{c + t * k[0] * k[0], t * k[0] * k[1] - s * k[2], t * k[0] * k[2] + s * k[1]},
                {t * k[1] * k[0] + s * k[2], c + t * k[1] * k[1], t * k[1] * k[2] - s * k[0]},
                {t * k[2] * k[0] - s * k[1], t * k[2] * k[1] + s * k[0], c + t * k[2] * k[2]}}};
 }
 
-Mat3 rotation_xyz(double ax, double ay, double az) {
+Rotation rotation_xyz(double ax, double ay, double az) {
   const double cx = cos_degrees(ax), sx = sin_degrees(ax);
   const double cy = cos_degrees(ay), sy = sin_degrees(ay);
   const double cz = cos_degrees(az), sz = sin_degrees(az);
-  const Mat3 rx{{{1, 0, 0}, {0, cx, -sx}, {0, sx, cx}}};
-  const Mat3 ry{{{cy, 0, sy}, {0, 1, 0}, {-sy, 0, cy}}};
-  const Mat3 rz{{{cz, -sz, 0}, {sz, cz, 0}, {0, 0, 1}}};
+  const Rotation rx{{{1, 0, 0}, {0, cx, -sx}, {0, sx, cx}}};
+  const Rotation ry{{{cy, 0, sy}, {0, 1, 0}, {-sy, 0, cy}}};
+  const Rotation rz{{{cz, -sz, 0}, {sz, cz, 0}, {0, 0, 1}}};
   return multiply(rz, multiply(ry, rx));
 }
 
-bool is_identity(const Mat3& r) {
+bool is_identity(const Rotation& r) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if (r[i][j] != (i == j ? 1.0 : 0.0)) return false;
@@ -157,7 +157,7 @@ std::vector<Vec3> lattice_fill(const Shape& shape, int dim, const LatticeSpec& l
   if (dim == 1) throw std::invalid_argument("lattice_fill: a 1-D lattice cannot be rotated");
   for (int i = 0; i < dim; ++i)
     if (!std::isfinite(origin[i])) throw std::invalid_argument("lattice_fill: origin must be finite");
-  const Mat3& R = lattice.rotation;
+  const Rotation& R = lattice.rotation;
   if (dim == 2 && (R[0][2] != 0 || R[1][2] != 0 || R[2][0] != 0 || R[2][1] != 0))
     throw std::invalid_argument("lattice_fill: a 2-D rotation must stay in the x-y plane");
 

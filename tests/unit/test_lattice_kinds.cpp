@@ -22,7 +22,7 @@ std::vector<Vec3> sorted(std::vector<Vec3> v) {
   return v;
 }
 
-LatticeSpec spec(LatticeKind kind, double dx, const Mat3& r) {
+LatticeSpec spec(LatticeKind kind, double dx, const Rotation& r) {
   LatticeSpec s;
   s.kind = kind;
   s.dx = dx;
@@ -76,7 +76,7 @@ TEST_CASE("a quarter turn maps the square and cubic lattices onto themselves, bi
   }
   const auto box = make_box({0, 0, 0}, {0.08, 0.05, 0.06});
   const auto ref3 = sorted(lattice_fill(*box, 3, dx));
-  for (const Mat3& r : {rotation_axis_angle({0, 0, 1}, 90), rotation_axis_angle({1, 0, 0}, -90),
+  for (const Rotation& r : {rotation_axis_angle({0, 0, 1}, 90), rotation_axis_angle({1, 0, 0}, -90),
                         rotation_axis_angle({0, 2, 0}, 180), rotation_xyz(90, 90, 0), rotation_xyz(0, 270, 90)})
     CHECK(sorted(lattice_fill(*box, 3, spec(LatticeKind::Cubic, dx, r), Vec3{0, 0, 0})) == ref3);
   // Not a symmetry of the square lattice: 30 degrees gives other sites.
@@ -84,7 +84,7 @@ TEST_CASE("a quarter turn maps the square and cubic lattices onto themselves, bi
 }
 
 TEST_CASE("rotations are orthonormal and compose as documented", "[geometry][lattice]") {
-  for (const Mat3& r : {rotation_2d(33), rotation_axis_angle({1, 2, 3}, 71), rotation_xyz(10, 20, 30)})
+  for (const Rotation& r : {rotation_2d(33), rotation_axis_angle({1, 2, 3}, 71), rotation_xyz(10, 20, 30)})
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         double s = 0;
@@ -92,7 +92,7 @@ TEST_CASE("rotations are orthonormal and compose as documented", "[geometry][lat
         CHECK(s == Approx(i == j ? 1.0 : 0.0).margin(1e-15));
       }
   // x by 90 then z by 90 takes the y axis to z, then stays; x to y.
-  const Mat3 r = rotation_xyz(90, 0, 90);
+  const Rotation r = rotation_xyz(90, 0, 90);
   CHECK(r[0][1] == 0.0);
   CHECK(r[1][1] == 0.0);
   CHECK(r[2][1] == 1.0);
@@ -117,7 +117,7 @@ TEST_CASE("every kind: nearest neighbours dx apart, as many as its packing has",
     CHECK(lattice_equivalent_spacing(c.kind, c.dim, dx) == Approx(std::pow(c.volume, 1.0 / c.dim) * dx).epsilon(1e-14));
     for (double deg : {0.0, 17.0, 45.0}) {
       INFO(deg);
-      const Mat3 r = c.dim == 2 ? rotation_2d(deg) : rotation_axis_angle({1, -2, 0.5}, deg);
+      const Rotation r = c.dim == 2 ? rotation_2d(deg) : rotation_axis_angle({1, -2, 0.5}, deg);
       const auto shape = c.dim == 2 ? make_disc({0, 0, 0}, 0.05) : make_sphere({0, 0, 0}, 0.04);
       const auto pts = lattice_fill(*shape, c.dim, spec(c.kind, dx, r), Vec3{0.001, 0.002, 0.003});
       const auto [d, n] = nearest(pts, closest_to(pts, {0, 0, 0}), dx);
@@ -155,7 +155,7 @@ TEST_CASE("rotated bodies: sites x site volume measure the shape, no site outsid
   const double volume = 0.1 * 0.08 * 0.06, surface = 2 * (0.1 * 0.08 + 0.1 * 0.06 + 0.08 * 0.06);
   const auto box = make_box(blo, bhi);
   for (LatticeKind kind : {LatticeKind::Cubic, LatticeKind::Fcc, LatticeKind::Hcp})
-    for (const Mat3& r : {rotation_axis_angle({0, 0, 1}, 0), rotation_axis_angle({1, 1, 1}, 30), rotation_xyz(20, 35, 50)}) {
+    for (const Rotation& r : {rotation_axis_angle({0, 0, 1}, 0), rotation_axis_angle({1, 1, 1}, 30), rotation_xyz(20, 35, 50)}) {
       INFO(lattice_kind_name(kind, 3));
       const auto pts = lattice_fill(*box, 3, spec(kind, dx3, r), blo);
       const double measured = static_cast<double>(pts.size()) * lattice_site_volume(kind, 3, dx3);
