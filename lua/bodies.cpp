@@ -1,10 +1,12 @@
-// sim:body{ name, material, shape, dx, velocity, fixed, origin }: fills a body
-// with the lattice points of its shape and gives them their initial velocity.
+// sim:body{ name, material, shape, dx, lattice, velocity, rho, e, p, T, fixed,
+// origin, order }: fills a body with the lattice points of its shape and
+// gives them their initial velocity and thermodynamic state.
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "bindings.hpp"
+#include "body_options.hpp"
 #include "boundary.hpp"
 #include "context.hpp"
 #include "convert.hpp"
@@ -85,6 +87,8 @@ int sim_body(lua_State* L) {
   // fixed pseudo-random permutation of it (benchmarks and tests of
   // reorder_every; the deck's results do not depend on it beyond round-off).
   const bool shuffled = opt.choice<bool>("order", {{"lattice", false}, {"shuffled", true}}).value_or(false);
+  const LatticeSpec lattice = read_lattice(opt, dim, body.dx);
+  const MaterialSpec& material_spec = ctx.materials.at(static_cast<std::size_t>(material.id)).spec;
 
   Vec3 velocity{0, 0, 0};
   int velocity_fn = 0;
@@ -100,21 +104,29 @@ int sim_body(lua_State* L) {
       opt.fail("velocity", fmt::format("must be an array of 1 to {} numbers or a function(x, y, z), got {}", dim, got));
     }
   }
+  // Read after velocity: their functions stay on the stack above its function.
+  const StateOptions state = read_state(opt, L, material_spec);
   opt.finish();  // before the fill: a typo must not wait for a million predicate calls
   if (const Sandbox* sandbox = Sandbox::of(L)) {
     const Bounds b = shape.shape->bounds();
     double sites = 1;  // lattice sites the fill tests, within one per axis
     for (int d = 0; d < dim; ++d) sites *= std::floor((b.hi[d] - b.lo[d]) / body.dx) + 2;
+    sites *= std::pow(body.dx, dim) / lattice_site_volume(lattice.kind, dim, body.dx);
     sandbox->check_particles(sites, where(L) + "sim:body: body '" + body.name + "': ");
   }
   // Before the fill: a body too big for the machine is refused, not allocated.
   const Vec3 anchor = origin ? *origin : shape.shape->bounds().lo;
-  check_body_bounds(ctx, sim, body.name, estimate_fill(*shape.shape, dim, body.dx, anchor), shape.kind == "predicate");
+  FillEstimate estimate = estimate_fill(*shape.shape, dim, body.dx, anchor);
+  const double sites_per_cell = std::pow(body.dx, dim) / lattice_site_volume(lattice.kind, dim, body.dx);
+  estimate.sites *= sites_per_cell;
+  estimate.particles *= sites_per_cell;
+  check_body_bounds(ctx, sim, body.name, estimate, shape.kind == "predicate");
 
   {
     ActiveThread active(ctx, L);  // predicate shapes call back into Lua on this thread
     ctx.callback_error.clear();
-    if (ctx.config.dry_run) {
+    const bool plain_lattice = lattice.kind == LatticeKind::Cubic && !lattice.rotated;
+    if (ctx.config.dry_run && plain_lattice) {
       // Counted, not filled: one sample particle stands for the body (the
       // velocity function still sees every site, for its errors).
       body.count = 0;
@@ -127,7 +139,7 @@ int sim_body(lua_State* L) {
         }
       });
     } else {
-      body.x = lattice_fill(*shape.shape, dim, body.dx, anchor);
+      body.x = lattice_fill(*shape.shape, dim, lattice, anchor);
     }
   }
   if (!ctx.callback_error.empty()) {
@@ -139,7 +151,7 @@ int sim_body(lua_State* L) {
     throw OptionError("body '" + body.name + "': the shape holds no particle at dx = " + number_text(body.dx) +
                       " (is the shape smaller than dx, or is its predicate never true?)");
 
-  if (!ctx.config.dry_run) {
+  if (body.count < 0) {  // filled (a counted body already has its sample's velocity)
     if (shuffled) shuffle_points(body.x, 0x5eed0000u + static_cast<std::uint64_t>(sim.scene.bodies.size()));
     if (velocity_fn) {
       body.v.resize(body.x.size());
@@ -148,6 +160,12 @@ int sim_body(lua_State* L) {
       body.v.assign(body.x.size(), velocity);
     }
   }
+  evaluate_state(L, state, material_spec, body, opt);
+  if (lattice.kind != LatticeKind::Cubic) {
+    body.site_volume = lattice_site_volume(lattice.kind, dim, body.dx);
+    body.h_spacing = lattice_equivalent_spacing(lattice.kind, dim, body.dx);
+  }
+  body.rotated_lattice = lattice.rotated || lattice.kind != LatticeKind::Cubic;
   body.material = material_slot(ctx, sim, material.id);
 
   const int index = static_cast<int>(sim.scene.bodies.size());

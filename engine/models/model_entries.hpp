@@ -16,6 +16,10 @@ namespace detail {
 template <class E>
 concept InvertibleEos = requires(const E& e, Real rho, Real p) { e.energy_for_pressure(rho, p); };
 template <class E>
+concept DensityFromPressure = requires(const E& e, Real p) { e.density_for_pressure(p); };
+template <class S>
+concept ThermalStrength = requires(const ModelParams& p) { S::thermal(p); };
+template <class E>
 concept NamedTakesStrength = requires { E::takes_strength; };
 template <class S>
 concept CheckedStrength = requires(const ModelParams& p, std::string* k) { S::check(p, k); };
@@ -59,6 +63,10 @@ EosModel eos_entry() {
     m.energy_for_pressure = [](const ModelParams& p, double rho0, double rho, double pressure) -> std::optional<double> {
       return E(p, rho0).energy_for_pressure(rho, pressure);
     };
+  if constexpr (detail::DensityFromPressure<E>)
+    m.density_for_pressure = [](const ModelParams& p, double rho0, double pressure) -> std::optional<double> {
+      return E(p, rho0).density_for_pressure(pressure);
+    };
   m.pass1 = &detail::eos_pass<1, E>;
   m.pass2 = &detail::eos_pass<2, E>;
   m.pass3 = &detail::eos_pass<3, E>;
@@ -73,6 +81,7 @@ StrengthModel strength_entry() {
   m.summary = S::summary;
   m.params = S::params();
   if constexpr (detail::CheckedStrength<S>) m.check = &S::check;
+  if constexpr (detail::ThermalStrength<S>) m.thermal = &S::thermal;
   m.pass1 = &detail::strength_pass<1, S>;
   m.pass2 = &detail::strength_pass<2, S>;
   m.pass3 = &detail::strength_pass<3, S>;

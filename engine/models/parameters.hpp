@@ -60,4 +60,11 @@ void check_params(const std::vector<ParamSpec>& schema, ModelParams& p, const st
 // "> 0", "in [0, 1)", "one of 'linear', 'cubic'": the range as the docs and messages state it.
 std::string range_text(const ParamSpec& s);
 
+// A material's temperature scale, T = T_room + e / cv, for the strength
+// models that define one (StrengthModel::thermal).
+struct Thermal {
+  double cv;
+  double T_room;
+};
+
 }  // namespace sphlua

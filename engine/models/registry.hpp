@@ -52,7 +52,10 @@ struct EosModel {
   bool takes_strength = true;  // false: a material with this EOS has no strength (a gas)
   EosValue (*value)(const ModelParams&, double rho0, double rho, double e);
   // e at density rho for pressure p, where the EOS can be inverted (an initial state given by pressure)
+  // (none: the pressure cannot set e, or not with these parameters)
   std::optional<double> (*energy_for_pressure)(const ModelParams&, double rho0, double rho, double p) = nullptr;
+  // rho for pressure p, where p depends on the density alone (then p sets rho, not e)
+  std::optional<double> (*density_for_pressure)(const ModelParams&, double rho0, double p) = nullptr;
   MaterialPassFactory<1> pass1;
   MaterialPassFactory<2> pass2;
   MaterialPassFactory<3> pass3;
@@ -65,6 +68,8 @@ struct StrengthModel {
   std::vector<ParamSpec> params;  // with mu, the shear modulus, for every model but "none"
   // Checks across parameters, after their ranges; "" when fine, else the message (and the key in *key).
   std::string (*check)(const ModelParams&, std::string* key) = nullptr;
+  // The temperature the model defines, T = T_room + e / cv, if it defines one with these parameters.
+  std::optional<Thermal> (*thermal)(const ModelParams&) = nullptr;
   MaterialPassFactory<1> pass1 = nullptr;  // null: no pass ("none")
   MaterialPassFactory<2> pass2 = nullptr;
   MaterialPassFactory<3> pass3 = nullptr;

@@ -19,6 +19,8 @@ struct LinearEos {
 
   Real rho0, K;
   EosState operator()(Real rho, Real /*e*/) const { return {K * (rho / rho0 - 1.0), K / rho}; }
+  // p depends on rho alone: an initial pressure sets the density.
+  std::optional<Real> density_for_pressure(Real p) const { return rho0 * (1.0 + p / K); }
 };
 
 }  // namespace sphlua

@@ -3,6 +3,7 @@
 // P = c0^2 (rho - rho0)); independent of e.
 #pragma once
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "materials/eos/eos_state.hpp"
@@ -26,6 +27,13 @@ struct TaitEos {
     const Real r = rho / rho0;
     const Real rg = gamma == 1.0 ? r : std::pow(r, gamma);
     return {B * (rg - 1.0), c0 * c0 * rg / r};  // dP/drho = c0^2 (rho/rho0)^(gamma-1)
+  }
+  // p depends on rho alone: an initial pressure sets the density; none at
+  // or below the cut-off -B (zero density).
+  std::optional<Real> density_for_pressure(Real p) const {
+    const Real B = rho0 * c0 * c0 / gamma;
+    if (!(p > -B)) return std::nullopt;
+    return rho0 * std::pow(1.0 + p / B, 1.0 / gamma);
   }
 };
 

@@ -3,6 +3,7 @@
 // softening only with a heat capacity cv > 0).
 #pragma once
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,11 @@ struct JohnsonCookStrength {
     char b[32];
     std::snprintf(b, sizeof b, "%g", v);
     return b;
+  }
+  // The temperature the model uses, T = T_room + e / cv, where it has one (cv > 0).
+  static std::optional<Thermal> thermal(const ModelParams& p) {
+    if (!(p.number("cv") > 0)) return std::nullopt;
+    return Thermal{p.number("cv"), p.number("T_room")};
   }
   template <class Use>
   static void yield_model(const ModelParams& p, Use&& use) {
