@@ -36,6 +36,7 @@ struct DeckConfig {
   // (the memory bound then defaults to a share of the machine's memory).
   double max_particles = 0;                                 // --max-particles
   double max_memory_mb = 0;                                 // --max-memory
+  bool stop_at_params = false;  // stop right after sph.params (--list-params): nothing else of the deck runs
 };
 
 // A parameter's value keeps the type of its default (integers stay integers).

@@ -47,6 +47,7 @@ struct Arguments {
   std::vector<std::string> assignments;
   std::string out;
   bool dry_run = false;
+  bool list_params = false;  // print the deck's sph.params as JSON and stop
   bool progress = false;
   long steps = 0;    // > 0: stop after this many steps (benchmarks)
   int threads = 0;   // > 0: engine threads; 0: OMP_NUM_THREADS or all cores
@@ -83,7 +84,8 @@ bool split_assignments(const std::vector<std::string>& in, DeckConfig& cfg) {
 int run(const Arguments& args) {
   DeckConfig cfg;
   cfg.path = args.deck;
-  cfg.dry_run = args.dry_run;
+  cfg.dry_run = args.dry_run || args.list_params;
+  cfg.stop_at_params = args.list_params;
   cfg.progress = args.progress;
   cfg.steps = args.steps;
   if (args.threads > 0) sphlua::set_threads(args.threads);
@@ -99,7 +101,12 @@ int run(const Arguments& args) {
     std::cerr << "sphlua: cannot open deck '" << args.deck << "'\n";
     return 2;
   }
-  if (!args.dry_run) {
+  if (args.list_params && !args.assignments.empty()) {
+    std::cerr << "sphlua: --list-params prints the deck's defaults: give no name=value (got '" << args.assignments.front()
+              << "')\n";
+    return 2;
+  }
+  if (!cfg.dry_run) {
     std::error_code ec;
     fs::create_directories(out_dir, ec);
     if (ec) {
@@ -134,6 +141,10 @@ int run(const Arguments& args) {
   // A summary whenever a run was attempted, however the deck ended: it
   // replaces the "running" one the run started with.
   sphlua::lua::DeckRecord record = runner.record();
+  if (args.list_params) {
+    if (status == 0) std::cout << sphlua::lua::parameters_json(record).dump(2) << '\n';
+    return status;
+  }
   record.running = false;
   if (!internal.empty()) record.internal_error = internal;
   if (!args.dry_run && (record.run_attempted || !record.metrics.empty())) {
@@ -203,6 +214,9 @@ int main(int argc, char** argv) {
   app.add_flag("--dry-run", args.dry_run,
                "check the deck and describe the scene (bodies counted, not filled), print the pipeline and stop "
                "before running; writes nothing");
+  app.add_flag("--list-params", args.list_params,
+               "print the parameters the deck declares with sph.params (name, type, default) as JSON and stop: "
+               "nothing else of the deck runs");
   app.add_flag("--progress", args.progress, "print a progress line during the run");
   app.add_option("--steps", args.steps, "stop after N steps, whatever the deck's t_end or max_steps (benchmarks)")
       ->transform(positive_integer(std::numeric_limits<long>::max()));

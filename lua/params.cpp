@@ -97,6 +97,7 @@ int params(lua_State* L) {
   ctx.params_declared = true;
   ctx.params_site = where(L);
   ctx.record.parameters = values;
+  if (ctx.config.stop_at_params) throw DryRunStop{};  // --list-params: the declaration is all it needs
 
   lua_createtable(L, 0, static_cast<int>(values.size()));
   for (const auto& [name, value] : values) {

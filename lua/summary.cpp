@@ -1,5 +1,6 @@
 #include "summary.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -26,7 +27,22 @@ std::string to_text(const ParamValue& v) {
   return std::get<std::string>(v);
 }
 
+const char* type_name(const ParamValue& v) {
+  if (std::holds_alternative<bool>(v)) return "boolean";
+  if (std::holds_alternative<long long>(v)) return "integer";
+  if (std::holds_alternative<double>(v)) return "number";
+  return "string";
+}
+
 }  // namespace
+
+nlohmann::json parameters_json(const DeckRecord& r) {
+  nlohmann::json j;
+  j["deck"] = r.deck;
+  j["parameters"] = nlohmann::json::object();
+  for (const auto& [name, value] : r.parameters) j["parameters"][name] = {{"type", type_name(value)}, {"default", to_json(value)}};
+  return j;
+}
 
 std::string summary_status(const DeckRecord& r) {
   if (r.running) return "running";
@@ -59,6 +75,14 @@ nlohmann::json summary_json(const DeckRecord& r) {
   j["restarted_from_step"] = stats.first_step;
   j["steps_run"] = stats.steps_run;
   j["wall_time_s"] = stats.wall_time_s;
+  // CPU seconds (user + system, every thread) and peak resident memory of
+  // this process so far: what a benchmark needs without an outside timer.
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) == 0) {
+    auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+    j["cpu_s"] = seconds(usage.ru_utime) + seconds(usage.ru_stime);
+    j["max_rss_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+  }
   j["particle_steps_per_second"] = stats.particle_steps_per_second;
   j["pair_interactions_per_second"] = stats.pair_interactions_per_second;
   j["neighbour_rebuilds"] = stats.neighbour_rebuilds;

@@ -21,5 +21,8 @@ nlohmann::json summary_json(const DeckRecord& record);
 void write_summary(const std::filesystem::path& file, const DeckRecord& record);
 
 void print_summary(std::ostream& out, const DeckRecord& record);
+// {"deck": ..., "parameters": {"name": {"type": "integer", "default": 10}, ...}}:
+// a deck's declared parameters for tools (sphlua --list-params DECK).
+nlohmann::json parameters_json(const DeckRecord& record);
 
 }  // namespace sphlua::lua

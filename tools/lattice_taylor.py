@@ -19,10 +19,11 @@ import argparse
 import csv
 import json
 import os
-import subprocess
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
+
+import sphlua_run
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DECK = "decks/taylor2d.lua"  # run from ROOT: summary.json names the deck relative to the tree
@@ -56,10 +57,11 @@ def run_one(exe, out, kind, rot, dx, extra):
     have_snapshot = os.path.isdir(os.path.join(d, "taylor2d_snapshots"))
     if not os.path.exists(summary) or not (os.path.exists(shape) or have_snapshot):
         t0 = time.time()
-        r = subprocess.run(args, capture_output=True, text=True, cwd=ROOT)
-        if r.returncode != 0:
+        try:
+            sphlua_run.run_deck(exe, DECK, out=d, extra=args[2:-2])
+        except sphlua_run.RunFailed as e:
             return {"name": name, "kind": kind, "rotation": rot, "dx": dx, "ok": False,
-                    "error": (r.stdout + r.stderr).strip().splitlines()[-1:], "command": " ".join(args[1:])}
+                    "error": e.output.strip().splitlines()[-1:], "command": " ".join(args[1:])}
         print(f"  {name}: {time.time() - t0:.0f} s", flush=True)
     with open(summary) as f:
         s = json.load(f)

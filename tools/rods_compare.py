@@ -10,11 +10,12 @@ tools/study.py supersedes it (P1 over four resolutions and every option, with
 errors, costs and convergence orders: results/study/P1); this script stays for
 the single-resolution table and plot in results/rods/."""
 import argparse
-import csv
 import json
 import os
 import subprocess
 import sys
+
+from sphlua_run import read_series
 
 VARIANTS = [
     ("AV off", ["av=false"]),
@@ -24,16 +25,6 @@ VARIANTS = [
     ("AV + correction, conservative form", ["correction=shaw-reid", "form=conservative"]),
     ("AV with Morris-Monaghan switch", ["correction=off", "switch=morris-monaghan"]),
 ]
-
-
-def read_series(path, name):
-    t, v = [], []
-    with open(path) as f:
-        for row in csv.DictReader(f):
-            if row["series"] == name:
-                t.append(float(row["t"]))
-                v.append(float(row["value"]))
-    return t, v
 
 
 def main():

@@ -12,13 +12,13 @@ and OUT/runs.csv; runs live in OUT/runs/<name>/ (a run with a summary.json
 is not run again; only summary.json is kept in git)."""
 import argparse
 import csv
-import json
 import math
 import os
-import subprocess
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
+
+import sphlua_run
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DECK = "decks/sod.lua"  # run from ROOT: summary.json names the deck relative to the tree
@@ -41,10 +41,9 @@ def run(exe, out, label, params, n, extra):
     summary = os.path.join(d, "summary.json")
     if not os.path.exists(summary):
         t0 = time.time()
-        subprocess.run([exe, DECK, *args, "snapshots=1", "--out", d], capture_output=True, text=True, cwd=ROOT)
+        sphlua_run.run_deck(exe, DECK, out=d, extra=[*args, "snapshots=1"], check=False)
         print(f"  {name}: {time.time() - t0:.1f} s", flush=True)
-    with open(summary) as f:
-        s = json.load(f)
+    s = sphlua_run.read_summary(d)
     row = {"variant": label, "n": n, "ok": s.get("status") == "ok", "command": "sphlua decks/sod.lua " + " ".join(args)}
     if row["ok"]:
         m = s["metrics"]

@@ -21,3 +21,8 @@ add_test(NAME "study: --quick files, sane numbers, rows, cache"
     P1:noav,av,sr,shepard,cons,mm97:2:0.3 P2:av,sr:1:0.3 P3:av,sr:1:1.0 P4:av,sr:2:0.2
     --rerun ${STUDY_CMD})
 set_tests_properties("study: --quick files, sane numbers, rows, cache" PROPERTIES FIXTURES_REQUIRED study_quick)
+
+# What the tools share (tools/sphlua_run.py): sphlua --list-params, the run's
+# own cpu_s and max_rss_mb in summary.json, failures with their exit code.
+add_test(NAME "tools: --list-params lists a deck's parameters as JSON, summary.json has cpu_s and max_rss_mb"
+  COMMAND ${SPHLUA_SYSTEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_run_module.py $<TARGET_FILE:sphlua>)

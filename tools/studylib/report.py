@@ -6,6 +6,8 @@ import glob
 import math
 import os
 
+from sphlua_run import read_series, series_file  # noqa: F401 (plots.py takes them from here)
+
 from .problems import OPTION_LABEL, OPTIONS
 
 OPTION_ORDER = {k: i for i, (k, _, _) in enumerate(OPTIONS)}
@@ -358,18 +360,3 @@ def write_table(path, problem, rows, conv, peers, matched, cmp, quick):
     L.append("")
     with open(path, "w") as f:
         f.write("\n".join(L))
-
-
-def series_file(run_dir):
-    got = glob.glob(os.path.join(run_dir, "*_series.csv"))
-    return got[0] if got else None
-
-
-def read_series(path, name):
-    t, v = [], []
-    with open(path) as f:
-        for row in csv.DictReader(f):
-            if row["series"] == name:
-                t.append(float(row["t"]))
-                v.append(float(row["value"]))
-    return t, v

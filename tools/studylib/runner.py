@@ -6,12 +6,13 @@ parameters (and study_run.json, the CPU time the study measured), so a study
 re-run after a change only runs what is missing."""
 import json
 import os
-import re
 import subprocess
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
+
+from sphlua_run import deck_params, value_text
 
 from .problems import OPTIONS, OPTIONAL_PARAMS, COMMON_AXES
 
@@ -34,19 +35,7 @@ class Run:
         return ", ".join(f"{k}={v}" for k, v in sorted(self.variant.items()))
 
 
-def deck_params(exe, deck):
-    """The parameters a deck declares, from sphlua's refusal of an unknown one
-    (the only place the CLI lists them); nothing runs."""
-    r = subprocess.run([exe, deck, "study_probe_param=1", "--dry-run", "--out", os.devnull],
-                       capture_output=True, text=True)
-    m = re.search(r"known: ([^)]*)\)", r.stdout + r.stderr)
-    if not m:
-        raise RuntimeError(f"cannot read the parameters of {deck}:\n{r.stdout}{r.stderr}")
-    return set(x.strip() for x in m.group(1).split(","))
-
-
-def fmt_value(v):
-    return repr(v) if isinstance(v, float) else str(v)
+fmt_value = value_text
 
 
 def run_name(params):

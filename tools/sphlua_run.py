@@ -1,0 +1,106 @@
+"""What the tools share: running sphlua on a deck and reading what it wrote.
+
+Every tool that runs a deck goes through here, so none of them parses
+sphlua's messages or an outside timer's report:
+  deck_params(exe, deck)   the parameters the deck declares (sphlua --list-params)
+  run_deck(...)            runs a deck, returns its summary.json as a dict
+  read_summary(out_dir)    summary.json of a run directory (None if absent)
+  read_series(csv, name)   one series of a <name>_series.csv file, as (t, values)
+  series_file(out_dir)     the series CSV of a run directory
+summary.json carries the run's own cpu_s and max_rss_mb (docs/running.md).
+"""
+import csv
+import glob
+import json
+import os
+import subprocess
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DEFAULT_EXE = os.path.join(ROOT, "build", "sphlua")
+
+
+class RunFailed(RuntimeError):
+    """sphlua exited non-zero; .returncode, .output (its stdout and stderr) and
+    .summary (summary.json of the failed run, if it wrote one)."""
+
+    def __init__(self, cmd, returncode, output, summary):
+        tail = "\n".join(output.strip().splitlines()[-15:])
+        super().__init__(f"{' '.join(cmd)} exited {returncode}:\n{tail}")
+        self.returncode, self.output, self.summary = returncode, output, summary
+
+
+def _paths(exe, deck):
+    """The executable absolute, the deck relative to the project root when it
+    lies inside it (runs start there, so summaries name decks/...)."""
+    if not os.path.isabs(deck) and not os.path.exists(deck) and os.path.exists(os.path.join(ROOT, deck)):
+        deck = os.path.join(ROOT, deck)  # "decks/x.lua" named from the root
+    deck = os.path.abspath(deck)
+    inside = os.path.commonpath([deck, ROOT]) == ROOT
+    return os.path.abspath(exe), os.path.relpath(deck, ROOT) if inside else deck
+
+
+def deck_params(exe, deck):
+    """{name: {"type": ..., "default": ...}} of the deck's sph.params; nothing else of the deck runs."""
+    exe, deck = _paths(exe, deck)
+    r = subprocess.run([exe, deck, "--list-params"], capture_output=True, text=True, cwd=ROOT)
+    if r.returncode != 0:
+        raise RuntimeError(f"cannot read the parameters of {deck}:\n{r.stdout}{r.stderr}")
+    return json.loads(r.stdout)["parameters"]
+
+
+def value_text(v):
+    """A parameter value as name=value takes it (floats exactly)."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return repr(v) if isinstance(v, float) else str(v)
+
+
+def command(exe, deck, params=None, out=None, extra=()):
+    cmd = [exe, deck, *(f"{k}={value_text(v)}" for k, v in sorted((params or {}).items())), *extra]
+    return cmd + (["--out", out] if out else [])
+
+
+def read_summary(out_dir):
+    try:
+        with open(os.path.join(out_dir, "summary.json")) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def run_deck(exe, deck, params=None, out=None, extra=(), env=None, prefix=(), check=True):
+    """Runs `exe deck name=value... extra... --out out` from the project root
+    (so summaries name decks relative to it) and returns the summary. With
+    check=False a failed run returns its summary (status != "ok") instead of
+    raising RunFailed."""
+    exe, deck = _paths(exe, deck)
+    if out:
+        out = os.path.abspath(out)
+    cmd = [*prefix, *command(exe, deck, params, out, extra)]
+    if out:
+        os.makedirs(out, exist_ok=True)
+        stale = os.path.join(out, "summary.json")
+        if os.path.exists(stale):
+            os.remove(stale)
+    run_env = dict(os.environ)
+    run_env.update(env or {})
+    r = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, env=run_env)
+    summary = read_summary(out) if out else None
+    if r.returncode != 0 and (check or summary is None):
+        raise RunFailed(cmd, r.returncode, r.stdout + r.stderr, summary)
+    return summary
+
+
+def series_file(out_dir):
+    got = glob.glob(os.path.join(out_dir, "*_series.csv"))
+    return got[0] if got else None
+
+
+def read_series(path, name):
+    t, v = [], []
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            if row["series"] == name:
+                t.append(float(row["t"]))
+                v.append(float(row["value"]))
+    return t, v
