@@ -1,5 +1,7 @@
-// sim:plane{ name, point, normal, kind, friction }: a rigid wall or symmetry plane,
-// which the engine models with mirror ghost particles.
+// sim:plane{ name, point, normal, kind, slip, friction }: a rigid plane, which
+// the engine models with mirror ghost particles (docs/contact.md): a wall
+// that pushes and never pulls (kind = "wall", the default), a bonded wall
+// that holds tension ("bonded") or a symmetry plane ("symmetry").
 #include <cmath>
 
 #include <fmt/format.h>
@@ -31,12 +33,41 @@ int sim_plane(lua_State* L) {
   if (std::hypot((*normal)[0], (*normal)[1], (*normal)[2]) == 0) opt.fail("normal", "must not be the zero vector");
   plane.point = *point;
   plane.normal = *normal;  // the engine normalises it
-  plane.kind = opt.choice<PlaneKind>("kind", {{"free-slip", PlaneKind::FreeSlip}, {"no-slip", PlaneKind::NoSlip}})
-                   .value_or(PlaneKind::FreeSlip);
+  // kind = "free-slip" | "no-slip" is the old spelling: the mirror that
+  // always acts, tension included, with that slip. It keeps that meaning
+  // (a "bonded" plane), so a deck written for it runs bitwise as before; a
+  // plane given no kind is a compression-only "wall".
+  enum class Kind { Wall, Bonded, Symmetry, LegacyFree, LegacyNoSlip };
+  const Kind kind = opt.choice<Kind>("kind", {{"wall", Kind::Wall},
+                                              {"bonded", Kind::Bonded},
+                                              {"symmetry", Kind::Symmetry},
+                                              {"free-slip", Kind::LegacyFree},
+                                              {"no-slip", Kind::LegacyNoSlip}})
+                        .value_or(Kind::Wall);
+  const auto slip = opt.choice<PlaneSlip>("slip", {{"free-slip", PlaneSlip::Free}, {"no-slip", PlaneSlip::NoSlip}});
+  switch (kind) {
+    case Kind::Wall: plane.kind = PlaneKind::Wall; break;
+    case Kind::Bonded: plane.kind = PlaneKind::Bonded; break;
+    case Kind::Symmetry: plane.kind = PlaneKind::Symmetry; break;
+    case Kind::LegacyFree:
+    case Kind::LegacyNoSlip:
+      if (slip)
+        opt.fail("slip", "cannot be given with kind = \"free-slip\" or \"no-slip\" (the old spelling of a bonded plane's slip): "
+                         "write kind = \"wall\" or \"bonded\" with slip = ...");
+      plane.kind = PlaneKind::Bonded;
+      plane.slip = kind == Kind::LegacyNoSlip ? PlaneSlip::NoSlip : PlaneSlip::Free;
+      break;
+  }
+  if (slip) plane.slip = *slip;
+  if (plane.kind == PlaneKind::Symmetry && plane.slip == PlaneSlip::NoSlip)
+    opt.fail("slip", "must be free-slip on a symmetry plane (no-slip reverses the tangential velocity, which a symmetric "
+                     "continuation does not): use kind = \"wall\" or \"bonded\" for a no-slip plane");
   // Coulomb friction of a free-slip wall (0: frictionless).
   plane.friction = opt.number("friction", 0.0, Range::non_negative());
-  if (plane.friction > 0 && plane.kind == PlaneKind::NoSlip)
+  if (plane.friction > 0 && plane.slip == PlaneSlip::NoSlip)
     opt.fail("friction", "applies to a free-slip wall; a no-slip wall already holds its particles");
+  if (plane.friction > 0 && plane.kind == PlaneKind::Symmetry)
+    opt.fail("friction", "must be 0 on a symmetry plane (it is a plane of the body, not a surface it slides on)");
   opt.finish();
 
   const std::string site = where(L);

@@ -60,10 +60,12 @@ void read_effects(OptionReader& opt, SceneSpec& sc) {
     sc.viscosity.eta = t.number("eta", sc.viscosity.eta, Range::positive());
     sc.viscosity.av_switch = t.choice<AvSwitch>("switch", {{"none", AvSwitch::None},
                                                            {"morris-monaghan", AvSwitch::MorrisMonaghan},
-                                                           {"balsara", AvSwitch::Balsara}})
+                                                           {"balsara", AvSwitch::Balsara},
+                                                           {"shock", AvSwitch::Shock}})
                                  .value_or(AvSwitch::None);
     sc.viscosity.alpha_min = t.number("alpha_min", sc.viscosity.alpha_min, Range::non_negative());
     sc.viscosity.decay = t.number("decay", sc.viscosity.decay, Range::positive());
+    sc.viscosity.shock_xi = t.number("shock_xi", sc.viscosity.shock_xi, Range::positive());
   });
   read_switch(opt, "artificial_stress", sc.artificial_stress.enabled, "{ eps = 0.3, n = 4 }", [&](OptionReader& t) {
     sc.artificial_stress.eps = t.number("eps", sc.artificial_stress.eps, Range::non_negative());

@@ -147,6 +147,44 @@ int contact_force(lua_State* L) {
   return 1;
 }
 
+// A plane given by name.
+int plane_arg(lua_State* L, int index, const SimState& sim) {
+  if (lua_type(L, index) != LUA_TSTRING)
+    throw OptionError("argument #1 (plane) must be the name given to sim:plane, got " + type_name(L, index));
+  const std::string name = lua_tostring(L, index);
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < sim.scene.planes.size(); ++k) {
+    if (sim.scene.planes[k].name == name) return static_cast<int>(k);
+    names.push_back(sim.scene.planes[k].name);
+  }
+  if (names.empty()) throw OptionError("unknown plane '" + name + "': the simulation has no sim:plane");
+  throw OptionError("unknown plane '" + name + "' " + suggestion(name, names));
+}
+
+// s:wall_force(plane [, body]): the force the plane exerts (on one body, or all)
+int wall_force(lua_State* L) {
+  StepView& v = view_of(L);
+  const SimState& sim = sim_of(L);
+  push_vector(L, v.wall_force(plane_arg(L, 2, sim), body_arg(L, 3, sim, "argument #2 (body)", true)));
+  return 1;
+}
+
+// s:wall_heat(plane [, body]): the heat rate of AV on the pairs with the plane's ghosts [W]
+int wall_heat(lua_State* L) {
+  StepView& v = view_of(L);
+  const SimState& sim = sim_of(L);
+  lua_pushnumber(L, v.wall_av_power(plane_arg(L, 2, sim), body_arg(L, 3, sim, "argument #2 (body)", true)));
+  return 1;
+}
+
+// s:wall_contact(plane, body): whether the plane acts on the body
+int wall_contact(lua_State* L) {
+  StepView& v = view_of(L);
+  const SimState& sim = sim_of(L);
+  lua_pushboolean(L, v.wall_contact(plane_arg(L, 2, sim), body_arg(L, 3, sim, "argument #2 (body)", false)));
+  return 1;
+}
+
 // s:detached(body [, link]): particles outside the body's largest cluster
 int detached(lua_State* L) {
   StepView& v = view_of(L);
@@ -219,6 +257,9 @@ void register_step_view(lua_State* L) {
       {"total_energy", guarded<"s:total_energy", total_energy>},
       {"momentum", guarded<"s:momentum", momentum>},
       {"contact_force", guarded<"s:contact_force", contact_force>},
+      {"wall_force", guarded<"s:wall_force", wall_force>},
+      {"wall_heat", guarded<"s:wall_heat", wall_heat>},
+      {"wall_contact", guarded<"s:wall_contact", wall_contact>},
       {"min", guarded<"s:min", reduce<Reduce::Min>>},
       {"max", guarded<"s:max", reduce<Reduce::Max>>},
       {"sum", guarded<"s:sum", reduce<Reduce::Sum>>},

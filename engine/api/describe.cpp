@@ -47,6 +47,8 @@ std::string describe_scene(const SceneDescription& d) {
     o << "Monaghan, alpha " << scene.viscosity.alpha << ", beta " << scene.viscosity.beta << ", eta "
       << scene.viscosity.eta;
     if (fields.av_switch && scene.viscosity.av_switch == AvSwitch::Balsara) o << ", Balsara switch";
+    else if (fields.av_switch && scene.viscosity.av_switch == AvSwitch::Shock)
+      o << ", shock switch (shock_xi " << scene.viscosity.shock_xi << ")";
     else if (fields.av_switch)
       o << ", Morris-Monaghan switch (alpha_min " << scene.viscosity.alpha_min << ", decay " << scene.viscosity.decay << ")";
     o << "\n";
@@ -61,6 +63,14 @@ std::string describe_scene(const SceneDescription& d) {
   o << "contact: "
     << (scene.contact == ContactMode::CompressionOnly ? "compression-only" : "continuum")
     << (scene.bodies.size() > 1 ? "" : " (one body: no inter-body pairs)") << "\n";
+  for (const auto& pl : scene.planes) {
+    o << "plane '" << pl.name << "': "
+      << (pl.kind == PlaneKind::Wall ? "wall (compression-only: pushes, never pulls)"
+          : pl.kind == PlaneKind::Bonded ? "bonded wall (holds tension)" : "symmetry plane")
+      << ", " << (pl.slip == PlaneSlip::NoSlip ? "no-slip" : "free-slip");
+    if (pl.friction > 0) o << ", friction " << pl.friction;
+    o << "\n";
+  }
   o << "pipeline (per step, in order):\n";
   for (Stage s : kStages)
     for (const auto& p : d.passes)

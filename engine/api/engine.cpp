@@ -52,6 +52,12 @@ Engine<D>::Engine(SceneSpec scene) : scene_(std::move(scene)), fx_(scene_effects
   ctx_->cut_pairs = &cut_pairs_;
   ctx_->store = &pair_store_;
   if (scene_.reorder_every > 0) ctx_->reorder_point = [this] { maybe_reorder(); };
+  if (mirror_) {
+    walls_.resize(static_cast<int>(mirror_->planes()), nb);
+    walls_.ghost_plane = &mirror_->source_planes();
+    walls_.ghost_source = &mirror_->sources();
+    ctx_->walls = &walls_;
+  }
   getters_ = scalar_fields(P_);
   for (const auto& f : scene_.output.fields)
     if (!getters_.count(f) && f != "x" && f != "v" && f != "a" && f != "S" && f != "a_av")
@@ -120,6 +126,7 @@ void Engine<D>::start() {
   dt_ = next_time_step(scene_, P_);
   guards_.set(scene_, P_, dt_);
   check_state();
+  record_wall_forces();
   call_hooks();
   write_snapshot();
   next_snapshot_ = scene_.output.snapshot_every;
@@ -140,6 +147,7 @@ void Engine<D>::one_step() {
   dt_ = next_time_step(scene_, P_);
   check_state();
   add_time("time_step", seconds_since(t1));
+  record_wall_forces();
   call_hooks();
   if (scene_.output.snapshot_every > 0 && t_ >= next_snapshot_ * (1 - 1e-12)) {
     write_snapshot();
@@ -155,6 +163,25 @@ void Engine<D>::call_hooks() {
   for (auto& h : hooks_)
     if (step_ % h.every == 0) h.fn(*this);
   add_time("lua_callbacks", seconds_since(t0));
+}
+
+// Every step, the normal force each plane exerts (on all bodies, and on
+// each when there are several): the series wall_force.<plane>[.<body>].
+template <int D>
+void Engine<D>::record_wall_forces() {
+  if (!mirror_) return;
+  const int nb = walls_.bodies;
+  for (int pl = 0; pl < walls_.planes; ++pl) {
+    const Vec& n = mirror_->plane(pl).n;
+    const std::string base = "wall_force." + scene_.planes[pl].name;
+    Real total = 0;
+    for (int b = 0; b < nb; ++b) {
+      const Real f = walls_.force[pl * nb + b].dot(n);
+      total += f;
+      if (nb > 1) append(base + "." + scene_.bodies[b].name, f);
+    }
+    append(base, total);
+  }
 }
 
 template <int D>
@@ -288,6 +315,45 @@ Vec3 Engine<D>::contact_force(int body) const {
 }
 
 template <int D>
+int Engine<D>::plane_index(const std::string& name) const {
+  for (std::size_t k = 0; k < scene_.planes.size(); ++k)
+    if (scene_.planes[k].name == name) return static_cast<int>(k);
+  std::string known;
+  for (const auto& p : scene_.planes) known += (known.empty() ? "" : ", ") + p.name;
+  throw SceneError("plane", "no plane named '" + name + "' (" + (known.empty() ? "the scene has none" : "planes: " + known) + ")");
+}
+
+template <int D>
+Vec3 Engine<D>::wall_force(int plane, int body) const {
+  if (plane < 0 || plane >= walls_.planes) throw SceneError("plane", "no plane with index " + std::to_string(plane));
+  if (body >= walls_.bodies) throw SceneError("body", "no body with index " + std::to_string(body));
+  Vec f = Vec::Zero();
+  for (int b = 0; b < walls_.bodies; ++b)
+    if (body < 0 || b == body) f += walls_.force[plane * walls_.bodies + b];
+  Vec3 out{0, 0, 0};
+  for (int d = 0; d < D; ++d) out[d] = f[d];
+  return out;
+}
+
+template <int D>
+double Engine<D>::wall_av_power(int plane, int body) const {
+  if (plane < 0 || plane >= walls_.planes) throw SceneError("plane", "no plane with index " + std::to_string(plane));
+  if (body >= walls_.bodies) throw SceneError("body", "no body with index " + std::to_string(body));
+  double w = 0;
+  for (int b = 0; b < walls_.bodies; ++b)
+    if (body < 0 || b == body) w += walls_.av_power[plane * walls_.bodies + b];
+  return w;
+}
+
+template <int D>
+bool Engine<D>::wall_contact(int plane, int body) const {
+  if (plane < 0 || plane >= walls_.planes) throw SceneError("plane", "no plane with index " + std::to_string(plane));
+  if (body < 0 || body >= walls_.bodies) throw SceneError("body", "wall_contact needs a body");
+  if (scene_.planes[plane].kind != PlaneKind::Wall) return true;
+  return walls_.closed[plane * walls_.bodies + body] != 0;
+}
+
+template <int D>
 double Engine<D>::reduce(const std::string& field, Reduce op, const Selection& sel) const {
   const auto& g = getter(field);
   const auto [a, b] = range(sel);
@@ -336,6 +402,14 @@ int Engine<D>::body_index(const std::string& name) const {
 
 template <int D>
 void Engine<D>::record(const std::string& name, double value) {
+  if (mirror_ && name.rfind("wall_force.", 0) == 0)
+    throw SceneError("record", "series '" + name + "': names starting with 'wall_force.' are the engine's own "
+                               "(the force of each plane, recorded every step)");
+  append(name, value);
+}
+
+template <int D>
+void Engine<D>::append(const std::string& name, double value) {
   auto& s = series_[name];
   s.t.push_back(t_);
   s.value.push_back(value);

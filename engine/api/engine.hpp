@@ -56,6 +56,10 @@ class Engine final : public Simulation, private StepView {
   double internal_energy(int body) const override;
   Vec3 momentum(int body) const override;
   Vec3 contact_force(int body) const override;
+  Vec3 wall_force(int plane, int body) const override;
+  double wall_av_power(int plane, int body) const override;
+  bool wall_contact(int plane, int body) const override;
+  int plane_index(const std::string& name) const override;
   double reduce(const std::string& field, Reduce op, const Selection& sel) const override;
   std::vector<double> values(const std::string& field, const Selection& sel) const override;
   long particle_count(int body) const override;
@@ -78,6 +82,8 @@ class Engine final : public Simulation, private StepView {
   void maybe_reorder();
   void reorder_particles();
   void call_hooks();
+  void record_wall_forces();
+  void append(const std::string& name, double value);  // to a series, no name check
   void write_snapshot();
   std::pair<std::size_t, std::size_t> range(const Selection& sel) const;
   const ScalarGetter& getter(const std::string& field) const;
@@ -100,6 +106,7 @@ class Engine final : public Simulation, private StepView {
   std::unique_ptr<StepContext<D>> ctx_;
   std::map<std::string, ScalarGetter> getters_;
   std::shared_ptr<MirrorGhosts<D>> mirror_;  // null without planes; its ghost sources are state
+  WallState<D> walls_;                       // the planes' forces and contact state (none without planes)
 
   struct Hook { long every; StepHook fn; };
   std::vector<Hook> hooks_;

@@ -199,6 +199,16 @@ void Engine<D>::save_state(CheckpointWriter& w) const {
   if (mirror_) {
     w.array("mirror.src", mirror_->sources());
     w.array("mirror.plane", mirror_->source_planes());
+    ckpt::put(w, "walls.force", walls_.force);
+    w.array("walls.av_power", walls_.av_power);
+    w.array("walls.closed", walls_.closed);
+    std::vector<std::int32_t> a, b, pl;
+    std::vector<Real> r2s;
+    for (const auto& [key, r2] : walls_.cut) { a.push_back(key[0]); b.push_back(key[1]); pl.push_back(key[2]); r2s.push_back(r2); }
+    w.array("walls.cut_a", a);
+    w.array("walls.cut_b", b);
+    w.array("walls.cut_plane", pl);
+    w.array("walls.cut_r2", r2s);
   }
 
   w.value<std::int64_t>("series.count", static_cast<std::int64_t>(series_.size()));
@@ -332,7 +342,7 @@ void Engine<D>::load_state(const CheckpointReader& r) {
   const auto np = static_cast<std::size_t>(r.value<std::int64_t>("pairs.count"));
   need(pairs_.size() == np, "the pair list rebuilt from the saved positions does not match the checkpoint's");
   active_ = r.array<unsigned char>("active");
-  const bool contact = nb > 1 && scene_.contact == ContactMode::CompressionOnly;
+  const bool contact = (nb > 1 && scene_.contact == ContactMode::CompressionOnly) || fx_.walls;
   need(active_.size() == pairs_.slots() || (!contact && active_.empty()), "contact activity does not match the pair list");
   ckpt::get(r, "body_force", body_force_, static_cast<std::size_t>(nb));
   ckpt::get(r, "body_pair_force", body_pair_force_, static_cast<std::size_t>(nb * nb));
@@ -357,6 +367,21 @@ void Engine<D>::load_state(const CheckpointReader& r) {
                plane[g] < static_cast<int>(mirror_->planes()),
            "mirror ghost source out of range");
     mirror_->set_sources(std::move(src), std::move(plane));
+    const std::size_t q = static_cast<std::size_t>(walls_.planes) * static_cast<std::size_t>(nb);
+    ckpt::get(r, "walls.force", walls_.force, q);
+    walls_.av_power = r.array<Real>("walls.av_power", static_cast<long long>(q));
+    walls_.closed = r.array<unsigned char>("walls.closed", static_cast<long long>(q));
+    const auto a = r.array<std::int32_t>("walls.cut_a");
+    const auto b = r.array<std::int32_t>("walls.cut_b", static_cast<long long>(a.size()));
+    const auto pl = r.array<std::int32_t>("walls.cut_plane", static_cast<long long>(a.size()));
+    const auto r2 = r.array<Real>("walls.cut_r2", static_cast<long long>(a.size()));
+    walls_.cut.clear();
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      need(a[k] >= 0 && a[k] <= b[k] && static_cast<std::size_t>(b[k]) < P_.owned && pl[k] >= 0 &&
+               pl[k] < walls_.planes && r2[k] >= 0,
+           "cut wall pair out of range");
+      walls_.cut.emplace(std::array<int, 3>{a[k], b[k], pl[k]}, r2[k]);
+    }
   } else {
     need(n == P_.owned, "ghost particles without mirror planes");
   }

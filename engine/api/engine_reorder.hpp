@@ -12,7 +12,7 @@
 //
 // What moves with the particles: every allocated field (visit_fields), id
 // included. What refers to particle indices and is remapped: the cut contact
-// pairs (keys i < j). What is dropped and rebuilt from the current positions:
+// pairs (keys i < j) and the cut wall pairs (their two owned particles). What is dropped and rebuilt from the current positions:
 // the pair list, the mirror ghosts (their sources are owned indices) and the
 // per-slot pair store. Bodies stay contiguous (each is reordered within its
 // range), hence the point passes' per-material index lists stay valid.
@@ -50,6 +50,14 @@ void Engine<D>::reorder_particles() {
       moved.emplace(std::pair<int, int>{std::min(a, b), std::max(a, b)}, r2);
     }
     cut_pairs_ = std::move(moved);
+  }
+  if (!walls_.cut.empty()) {
+    WallCutPairs moved;
+    for (const auto& [key, r2] : walls_.cut) {
+      const int a = inv[key[0]], b = inv[key[1]];
+      moved.emplace(std::array<int, 3>{std::min(a, b), std::max(a, b), key[2]}, r2);
+    }
+    walls_.cut = std::move(moved);
   }
   // The pair list (candidates and their reference positions) and the mirror
   // ghosts (sources are owned indices) belong to the old order: the next

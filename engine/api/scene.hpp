@@ -59,7 +59,10 @@ enum class KernelKind { CubicSpline, WendlandC2 };
 // its own alpha_i, driven up by compression and decaying to alpha_min
 // elsewhere, over tau = h / (decay c). Balsara (1995): alpha_i = alpha f_i,
 // f_i = |div v| / (|div v| + |curl v| + 1e-4 c/h), off in shear and rotation.
-enum class AvSwitch { None, MorrisMonaghan, Balsara };
+// Shock (physics/shock_switch_pass.hpp): alpha_i = alpha xi / (xi + shock_xi),
+// xi = max(-div v, 0) h / c, off where the compression is not a shock's
+// (slow contacts, elastic waves).
+enum class AvSwitch { None, MorrisMonaghan, Balsara, Shock };
 
 struct ViscositySpec {
   bool enabled = true;
@@ -69,6 +72,7 @@ struct ViscositySpec {
   AvSwitch av_switch = AvSwitch::None;
   double alpha_min = 0.1;
   double decay = 0.2;
+  double shock_xi = 0.05;  // shock switch: the compression number at which alpha is half alpha_max
 };
 
 enum class CorrectionKind { Off, ShawReid };
@@ -104,16 +108,24 @@ struct XsphSpec {
 };
 
 // A rigid plane bounding the domain, modelled by mirror ghost particles
-// (docs/formulation.md 9): `normal` points into the material. A frictionless
-// stationary wall and a symmetry plane are the same mirror; no-slip
-// reverses the tangential velocity of the images too.
-enum class PlaneKind { FreeSlip, NoSlip };
+// (docs/contact.md): `normal` points into the material. The three kinds
+// differ in what the plane does when a body pulls away from it:
+enum class PlaneKind {
+  Wall,      // a rigid wall: pushes, never pulls. Compression-only contact per body, as between
+             // bodies (boundaries/wall_contact.hpp): it lets a receding body go
+  Bonded,    // a rigid wall the body is bonded to: the mirror always acts, tension included
+  Symmetry,  // a symmetry plane: the body's mirror image is its other half (free-slip only)
+};
+// The images' tangential velocity: mirrored (free-slip: a frictionless
+// wall, a symmetry plane) or reversed (no-slip: the wall holds the material).
+enum class PlaneSlip { Free, NoSlip };
 
 struct PlaneSpec {
   std::string name;
   Vec3 point{0, 0, 0};
   Vec3 normal{0, 0, 0};
-  PlaneKind kind = PlaneKind::FreeSlip;
+  PlaneKind kind = PlaneKind::Wall;
+  PlaneSlip slip = PlaneSlip::Free;
   // Coulomb friction coefficient of a free-slip wall (boundaries/wall_friction.hpp):
   // the tangential force on each particle is at most friction x the normal
   // force the wall exerts on it. 0: frictionless (no friction pass at all).

@@ -101,6 +101,9 @@ void validate(const SceneSpec& s) {
               "the switch needs 0 <= alpha_min <= alpha (alpha is its maximum)");
       require(s.viscosity.decay > 0, "viscosity.decay", "the switch's decay must be > 0");
     }
+    if (s.viscosity.av_switch == AvSwitch::Shock)
+      require(std::isfinite(s.viscosity.shock_xi) && s.viscosity.shock_xi > 0, "viscosity.shock_xi",
+              "the shock switch's shock_xi must be > 0");
   }
   require(std::isfinite(s.correction.lambda) && s.correction.lambda >= 0, "correction.lambda",
           "lambda must be >= 0");

@@ -71,6 +71,17 @@ class StepView {
   virtual Vec3 momentum(int body = -1) const = 0;
   // Force on `body` from all other bodies, from the last force evaluation.
   virtual Vec3 contact_force(int body) const = 0;
+  // Force on `body` (-1: all bodies) from the rigid plane `plane` (its index
+  // in the scene, plane_index()), from the last force evaluation: the sum
+  // over the body's pairs with the plane's mirror ghosts.
+  virtual Vec3 wall_force(int plane, int body = -1) const = 0;
+  // The heat rate [W] that AV makes on those pairs (0 with AV off).
+  virtual double wall_av_power(int plane, int body = -1) const = 0;
+  // Whether the plane acts on `body`: a compression-only wall while it is
+  // in contact (boundaries/wall_contact.hpp), a bonded wall or a symmetry
+  // plane always.
+  virtual bool wall_contact(int plane, int body) const = 0;
+  virtual int plane_index(const std::string& name) const = 0;  // throws SceneError if unknown
   virtual double reduce(const std::string& field, Reduce op, const Selection& sel = {}) const = 0;
   virtual std::vector<double> values(const std::string& field, const Selection& sel = {}) const = 0;
   virtual long particle_count(int body = -1) const = 0;

@@ -1,11 +1,14 @@
-// Rigid planes as mirror ghosts (docs/formulation.md 9). Each step the owned
+// Rigid planes as mirror ghosts (docs/contact.md). Each step the owned
 // particles within one kernel support of a plane get a mirror image behind
 // it: position and velocity reflected (no-slip: velocity reversed), the
 // deviatoric stress and the artificial stress reflected (M S M with
 // M = I - 2 n n^T), scalars copied. The images complete the kernel sums of
 // the particles near the plane exactly as a mirror-symmetric continuation of
-// the body would, which is what a frictionless rigid wall or a symmetry
-// plane is. Ghost fields are refreshed at every point where passes read
+// the body would: a symmetry plane, and a wall for as long as the body
+// pushes on it. A compression-only wall (PlaneKind::Wall) lets the pairs
+// with its ghosts act only while it is in contact with the body
+// (boundaries/wall_contact.hpp); a bonded wall and a symmetry plane always.
+// Ghost fields are refreshed at every point where passes read
 // them: after the kick (velocity), before pair pass 2 (state), before the
 // correction (AV parts).
 #pragma once
@@ -21,6 +24,7 @@ template <int D>
 struct MirrorPlane {
   using Vec = typename Dim<D>::Vec;
   Vec point, n;  // n: unit normal into the material
+  PlaneKind kind = PlaneKind::Wall;
   bool no_slip = false;
   Real friction = 0.0;  // Coulomb coefficient (boundaries/wall_friction.hpp)
   typename Dim<D>::Mat M;  // reflection I - 2 n n^T
@@ -38,7 +42,8 @@ class MirrorGhosts {
       MirrorPlane<D> pl;
       for (int d = 0; d < D; ++d) { pl.point[d] = ps.point[d]; pl.n[d] = ps.normal[d]; }
       pl.n.normalize();
-      pl.no_slip = ps.kind == PlaneKind::NoSlip;
+      pl.kind = ps.kind;
+      pl.no_slip = ps.slip == PlaneSlip::NoSlip;
       pl.friction = ps.friction;
       pl.M = Mat::Identity() - 2.0 * pl.n * pl.n.transpose();
       pl.M3 = Mat3::Identity();

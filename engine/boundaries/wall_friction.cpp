@@ -10,7 +10,7 @@ template <int D>
 std::unique_ptr<Pass<D>> make_wall_friction_pass(const PairFlags& flags, const PairPassOptions& o,
                                                  std::shared_ptr<const MirrorGhosts<D>> mirror) {
   return dispatch_pair_flags<kMomentumBits>(flags, [&]<PairFlags F>() -> std::unique_ptr<Pass<D>> {
-    return std::make_unique<WallFrictionPass<D, F>>(mirror, o.av, o.art_stress_weight<D>());
+    return std::make_unique<WallFrictionPass<D, F>>(mirror, o.av, o.art_stress_weight<D>(), o.activity());
   });
 }
 

@@ -41,8 +41,11 @@ template <int D, PairFlags Fl>
 class WallFrictionPass final : public Pass<D> {
  public:
   using Vec = typename Dim<D>::Vec;
-  WallFrictionPass(std::shared_ptr<const MirrorGhosts<D>> m, ViscosityParams av, ArtificialStressWeight<D> asw)
-      : m_(std::move(m)), av_(av), asw_(asw) {}
+  // contact: the far pairs a compression-only contact made inactive (a
+  // wall not in contact with the body) are left out, as the momentum pass did
+  WallFrictionPass(std::shared_ptr<const MirrorGhosts<D>> m, ViscosityParams av, ArtificialStressWeight<D> asw,
+                   bool contact)
+      : m_(std::move(m)), av_(av), asw_(asw), contact_(contact) {}
   std::string name() const override { return "wall_friction"; }
   Stage stage() const override { return Stage::Correction; }
   std::string terms() const override {
@@ -58,7 +61,8 @@ class WallFrictionPass final : public Pass<D> {
     const auto& plane_of = m_->source_planes();
     const Real eta2 = av_.eta * av_.eta;
     // Ghost pairs are far pairs (pair_list.hpp): the owned particle comes first.
-    ctx.pairs.for_each_far([&](std::size_t, const Pair<D>& pr) {
+    ctx.pairs.for_each_far([&](std::size_t k, const Pair<D>& pr) {
+      if (contact_ && !ctx.active[k]) return;
       const std::size_t i = pr.i, j = pr.j;
       if (i >= n && j >= n) return;
       if (i < n && j < n) return;
@@ -110,6 +114,7 @@ class WallFrictionPass final : public Pass<D> {
   std::shared_ptr<const MirrorGhosts<D>> m_;
   ViscosityParams av_;
   ArtificialStressWeight<D> asw_;
+  bool contact_;
   std::vector<Vec> wall_;
 };
 

@@ -26,11 +26,18 @@
 // was dropped, adds W(cut) - W(rejoin) to the density (measured then: rods
 // gaining 60 % kinetic energy with AV off). Cut pairs are kept by particle pair (i, j) across
 // neighbour rebuilds (StepContext::cut_pairs, checkpointed) until they leave
-// the support. Pairs with a mirror ghost follow the body rule alone.
+// the support. Pairs with the mirror ghosts of a compression-only wall are
+// decided by the same rules with the wall as the other body
+// (boundaries/wall_contact.hpp); those of a bonded wall or a symmetry plane
+// always act.
 // Reads: x, v, m, rho, h, body, body_pair_force, (p, S), (store: W, F per pair
-// slot, which the neighbour pass fills). Writes: drho, (L), (active,
-// contact_closed, cut_pairs), (store: W, F where the neighbour pass did not).
+// slot, which the neighbour pass fills), (walls: WallState::force). Writes:
+// drho, (L), (active, contact_closed, cut_pairs, WallState::closed and cut),
+// (store: W, F where the neighbour pass did not).
 #pragma once
+#include <memory>
+
+#include "boundaries/wall_contact.hpp"
 #include "particles/particle_view.hpp"
 #include "physics/stress.hpp"
 #include "parallel/pair_loop.hpp"
@@ -47,13 +54,18 @@ inline constexpr unsigned kContinuityBits = kStrengthBit | kVolumeBit;
 // pairs too (neighbors/pair_store.hpp).
 // Contact: the scene's bodies meet in compression-only contact; the pass
 // decides which pairs between bodies act (all far pairs), and its far rows
-// skip the others.
+// skip the others. Walls (the mirror, when some plane is a compression-only
+// wall): likewise for the pairs with its ghosts (far pairs too).
 template <int D, PairFlags Fl, bool Store = kStorePairs<D>>
 class ContinuityPass final : public Pass<D> {
   static constexpr bool Strength = Fl.strength, Volume = Fl.volume;
 
  public:
-  explicit ContinuityPass(Real hdx = 1.0, bool contact = false) : hdx_(hdx), contact_(contact) {}
+  explicit ContinuityPass(Real hdx = 1.0, bool contact = false, std::shared_ptr<const MirrorGhosts<D>> walls = nullptr)
+      : hdx_(hdx), contact_(contact) {
+    if (walls) walls_ = std::make_unique<WallContact<D>>(std::move(walls), hdx);
+    far_ = contact_ || walls_;
+  }
   std::string name() const override { return "continuity"; }
   Stage stage() const override { return Stage::Pair1; }
   std::string terms() const override {
@@ -61,6 +73,7 @@ class ContinuityPass final : public Pass<D> {
                            : "d rho/dt (continuity)";
     if (Strength) t += ", velocity gradient L";
     if (contact_) t += ", compression-only contact (bodies released when the force between them turns tensile)";
+    if (walls_) t += ", compression-only walls (a body released when the wall's force on it turns tensile)";
     return t;
   }
 
@@ -77,6 +90,8 @@ class ContinuityPass final : public Pass<D> {
     });
     const Real* vol = vol_.data();
     if (contact_) decide_contact(ctx);
+    if (walls_)
+      walls_->decide(ctx, contact_, [&P](int i) { return stress_weight<D, Strength, Volume>(P, i); });
     const ParticleView<D> view(P);
     if constexpr (Store) {
       PairStore<D>& st = *ctx.store;
@@ -84,19 +99,19 @@ class ContinuityPass final : public Pass<D> {
         // the neighbour pass's filter evaluated W and F (PairList::update)
         for_each_row_with(ctx.pairs, StoredGeometry<D>{P.x.data(), st.W.data(), st.F.data()},
                           Row<false, false>{view, vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data(), false},
-                          Row<false, true>{view, vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data(), contact_});
+                          Row<false, true>{view, vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data(), far_});
       } else {
         st.W.resize(ctx.pairs.slots());
         st.F.resize(ctx.pairs.slots());
         for_each_row_with(ctx.pairs, kernel_geometry(ctx.pairs, P, ih_),
                           Row<true, false>{view, vol, P.drho.data(), P.L.data(), st.W.data(), st.F.data(), ctx.active.data(), false},
-                          Row<true, true>{view, vol, P.drho.data(), P.L.data(), st.W.data(), st.F.data(), ctx.active.data(), contact_});
+                          Row<true, true>{view, vol, P.drho.data(), P.L.data(), st.W.data(), st.F.data(), ctx.active.data(), far_});
         st.geometry = true;
       }
     } else {
       for_each_row_with(ctx.pairs, kernel_geometry(ctx.pairs, P, ih_),
                         Row<false, false>{view, vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data(), false},
-                        Row<false, true>{view, vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data(), contact_});
+                        Row<false, true>{view, vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data(), far_});
     }
     if constexpr (Volume) volume_scale(ctx);
   }
@@ -230,6 +245,8 @@ class ContinuityPass final : public Pass<D> {
 
   Real hdx_;
   bool contact_;
+  std::unique_ptr<WallContact<D>> walls_;
+  bool far_ = false;  // the far rows skip inactive pairs (contact or walls)
   std::vector<Real> vol_;  // m/rho per particle (scratch)
   std::vector<Real> ih_;   // 1/h per particle (scratch)
   std::vector<typename Dim<D>::Vec> centroid_;

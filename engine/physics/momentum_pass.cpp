@@ -9,7 +9,7 @@ namespace sphlua {
 template <int D>
 std::unique_ptr<Pass<D>> make_momentum_pass(const PairFlags& flags, const PairPassOptions& o) {
   return dispatch_pair_flags<kMomentumBits>(flags, [&]<PairFlags F>() -> std::unique_ptr<Pass<D>> {
-    return std::make_unique<MomentumPass<D, F>>(o.av, o.art_stress_weight<D>(), o.contact, o.multibody);
+    return std::make_unique<MomentumPass<D, F>>(o.av, o.art_stress_weight<D>(), o.activity(), o.multibody);
   });
 }
 

@@ -20,13 +20,15 @@
 //   a_av_i   = - sum_j m_j Pi_ij grad_i W_ij
 //   de_av_i  = 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij
 // a = pressure/stress part + a_av; de_new includes the AV work. With several bodies, the force
-// that each body receives from the others is summed too (contact diagnostics).
+// that each body receives from the others is summed too (contact diagnostics),
+// and with rigid planes the force each plane exerts on each body (its pairs
+// with the plane's mirror ghosts) and their AV heating (boundaries/wall_state.hpp).
 // The pair force is kept per slot with the "store" policy (1-D, 2-D:
 // neighbors/pair_store.hpp); with "recompute" (3-D) the work pass of the next
 // step recomputes it (pair_force() below), from the state this pass saw and,
 // for the AV, the velocity it saw (v_work).
 // Reads: x, v, m, rho, p, c, h, (S), body, (active). Writes: a, de_new, de,
-// stress_weight (scratch), (a_av, de_av, mu_max, v_work), body_force.
+// stress_weight (scratch), (a_av, de_av, mu_max, v_work), body_force, (WallState::force, av_power).
 #pragma once
 #include <cmath>
 #include <type_traits>
@@ -167,6 +169,10 @@ class MomentumPass final : public Pass<D> {
       for (auto& f : ctx.body_force) f.setZero();
       for (auto& f : ctx.body_pair_force) f.setZero();
     }
+    if (ctx.walls) {
+      for (auto& f : ctx.walls->force) f.setZero();
+      for (auto& w : ctx.walls->av_power) w = 0.0;
+    }
     if constexpr (Store) {
       PairStore<D>& st = *ctx.store;
       ensure_geometry(ctx.pairs, st);
@@ -207,6 +213,10 @@ class MomentumPass final : public Pass<D> {
     Vec* body_force;
     Vec* body_pair_force;
     int bodies;
+    Vec* wall_force;         // [plane * bodies + body], null without planes
+    Real* wall_av_power;
+    const int* ghost_plane;  // by ghost index - owned
+    std::size_t owned;
     ViscosityParams av;
     ArtificialStressWeight<D> asw;
     Real eta2;
@@ -266,7 +276,13 @@ class MomentumPass final : public Pass<D> {
         de_new[j] -= P.m[i] * vij.dot(pf.fj);
       }
       if constexpr (Far) {
-        if (multibody && P.body[i] != P.body[j]) {
+        if (wall_force && static_cast<std::size_t>(j) >= owned) {
+          // a ghost pair: the plane's force on i's body (the ghost's half is
+          // its source's, booked by the mirror image of this pair)
+          const std::size_t q = static_cast<std::size_t>(ghost_plane[j - owned]) * bodies + P.body[i];
+          wall_force[q] += (P.m[i] * P.m[j]) * f;
+          if constexpr (AV) if (pf.viscous) wall_av_power[q] += (P.m[i] * P.m[j]) * (0.5 * pf.Pi * vdw);
+        } else if (multibody && P.body[i] != P.body[j]) {
           const Vec fij = P.m[i] * P.m[j] * f;
           const int bi = P.body[i], bj = P.body[j];
           body_force[bi] += fij;
@@ -287,9 +303,12 @@ class MomentumPass final : public Pass<D> {
     const Weight* w;
     if constexpr (Strength) w = ctx.stress_weight.data();
     else w = pw_.data();
+    WallState<D>* W = ctx.walls;
     return Row<Far>{ParticleView<D>(P), w, P.a.data(), P.de_new.data(), P.a_av.data(),
                     P.de_av.data(), P.mu_max.data(), fk, sk, ctx.active.data(), ctx.body_force.data(),
-                    ctx.body_pair_force.data(), ctx.bodies, av_, asw_, av_.eta * av_.eta, contact_, multibody_};
+                    ctx.body_pair_force.data(), ctx.bodies, W ? W->force.data() : nullptr,
+                    W ? W->av_power.data() : nullptr, W ? W->ghost_plane->data() : nullptr, P.owned,
+                    av_, asw_, av_.eta * av_.eta, contact_, multibody_};
   }
 
   ViscosityParams av_;

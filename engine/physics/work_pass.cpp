@@ -9,7 +9,7 @@ namespace sphlua {
 template <int D>
 std::unique_ptr<Pass<D>> make_work_pass(const PairFlags& flags, const PairPassOptions& o) {
   return dispatch_pair_flags<kWorkBits>(flags, [&]<PairFlags F>() -> std::unique_ptr<Pass<D>> {
-    return std::make_unique<WorkPass<D, F>>(o.av, o.art_stress_weight<D>(), o.xsph_eps, o.contact);
+    return std::make_unique<WorkPass<D, F>>(o.av, o.art_stress_weight<D>(), o.xsph_eps, o.activity());
   });
 }
 

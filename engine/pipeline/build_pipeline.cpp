@@ -12,6 +12,7 @@
 #include "physics/body_force_pass.hpp"
 #include "physics/correction_pass.hpp"
 #include "physics/gradient_correction_pass.hpp"
+#include "physics/shock_switch_pass.hpp"
 #include "physics/xsph_pass.hpp"
 #include "pipeline/compiled_effects.hpp"
 #include "pipeline/pass_factories.hpp"
@@ -31,6 +32,7 @@ BuiltPipeline<D> build_pipeline(const SceneSpec& scene, const SceneEffects& fx, 
   o.xsph_eps = scene.xsph.eps;
   o.hdx = scene.hdx;
   o.contact = fx.contact;
+  o.walls = fx.walls;
   o.multibody = fx.multibody;
 
   if (!scene.planes.empty()) {
@@ -43,8 +45,8 @@ BuiltPipeline<D> build_pipeline(const SceneSpec& scene, const SceneEffects& fx, 
   if (out.mirror) pipe.add(std::make_unique<MirrorPass<D>>(out.mirror, MirrorHook::Rebuild));
   out.store = kStorePairs<D>;
   pipe.add(make_neighbour_pass<D>(wendland, scene.neighbour_skin, out.store));
-  pipe.add(make_continuity_pass<D>(fx.continuity, o));
-  if (scene.gradient_correction) pipe.add(std::make_unique<GradientCorrectionPass<D>>(fx.contact));
+  pipe.add(make_continuity_pass<D>(fx.continuity, o, fx.walls ? out.mirror : nullptr));
+  if (scene.gradient_correction) pipe.add(std::make_unique<GradientCorrectionPass<D>>(o.activity()));
   // after the continuity pass, which decides the contact activity of this
   // evaluation's pairs (XSPH skips inactive pairs; before, it read the last
   // evaluation's activity, indexed for another pair list)
@@ -64,6 +66,8 @@ BuiltPipeline<D> build_pipeline(const SceneSpec& scene, const SceneEffects& fx, 
   if (out.mirror) pipe.add(std::make_unique<MirrorPass<D>>(out.mirror, MirrorHook::State));
   if (P.fields.av_switch && scene.viscosity.av_switch == AvSwitch::MorrisMonaghan)
     pipe.add(std::make_unique<AvSwitchPass<D>>(scene.viscosity.alpha_min, scene.viscosity.alpha, scene.viscosity.decay));
+  if (P.fields.av_switch && scene.viscosity.av_switch == AvSwitch::Shock)
+    pipe.add(std::make_unique<ShockSwitchPass<D>>(scene.viscosity.alpha, scene.viscosity.shock_xi));
   if (P.fields.av_switch && scene.viscosity.av_switch == AvSwitch::Balsara) {
     if (P.fields.strength) pipe.add(std::make_unique<BalsaraPass<D, true>>(scene.viscosity.alpha));
     else pipe.add(std::make_unique<BalsaraPass<D, false>>(scene.viscosity.alpha));
@@ -77,7 +81,7 @@ BuiltPipeline<D> build_pipeline(const SceneSpec& scene, const SceneEffects& fx, 
   if constexpr (effect_compiled(Effect::Correction)) {
     if (P.fields.correction) {
       if (out.mirror) pipe.add(std::make_unique<MirrorPass<D>>(out.mirror, MirrorHook::Viscosity));
-      pipe.add(make_correction_pass<D>(scene.correction.form, scene.correction.lambda, fx.contact));
+      pipe.add(make_correction_pass<D>(scene.correction.form, scene.correction.lambda, o.activity()));
       if (scene.correction.form == CorrectionForm::Conservative && fx.leapfrog)
         pipe.add(std::make_unique<CorrectionWorkPass<D>>(scene.correction.lambda));
     }

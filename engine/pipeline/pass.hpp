@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "boundaries/wall_state.hpp"
 #include "core/types.hpp"
 #include "neighbors/pair_list.hpp"
 #include "neighbors/pair_store.hpp"
@@ -30,7 +31,7 @@ struct StepContext {
   using Vec = typename Dim<D>::Vec;
   Particles<D>& P;
   PairList<D>& pairs;
-  std::vector<unsigned char>& active;  // per pair; used only in compression-only contact
+  std::vector<unsigned char>& active;  // per pair; used only in compression-only contact (bodies, walls)
   std::vector<Vec>& body_force;        // force on each body from the other bodies
   std::vector<Vec>& body_pair_force;   // [a * bodies + b]: force on body a from body b
   std::vector<unsigned char>& contact_closed;  // [a * bodies + b]: compression-only contact state
@@ -47,6 +48,9 @@ struct StepContext {
   // Contact state that outlives the pair list (engine-owned, checkpointed);
   // null: the continuity pass keeps its own.
   CutPairs* cut_pairs = nullptr;
+  // The rigid planes' forces and contact state (boundaries/wall_state.hpp;
+  // engine-owned, checkpointed); null without planes.
+  WallState<D>* walls = nullptr;
   // Per-slot values kept between pair passes (the "store" policy,
   // neighbors/pair_store.hpp); invalidated by the neighbour pass.
   PairStore<D>* store = nullptr;

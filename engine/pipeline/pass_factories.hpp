@@ -28,7 +28,11 @@ struct PairPassOptions {
   Real xsph_eps = 0.0;
   Real hdx = 1.3;
   bool contact = false;    // compression-only contact between bodies
+  bool walls = false;      // compression-only walls (boundaries/wall_contact.hpp)
   bool multibody = false;  // forces between bodies are summed per body
+  // Whether the far rows skip the pairs a compression-only contact made
+  // inactive (ctx.active): between bodies, with a wall's ghosts.
+  bool activity() const { return contact || walls; }
   template <int D>
   ArtificialStressWeight<D> art_stress_weight() const {
     return {art_stress_w_dx, art_stress_n};
@@ -40,8 +44,10 @@ std::unique_ptr<Pass<D>> make_neighbour_pass(bool wendland, Real skin, bool fill
 // The leapfrog's work of the old forces (XSPH fused when flags.xsph).
 template <int D>
 std::unique_ptr<Pass<D>> make_work_pass(const PairFlags& flags, const PairPassOptions& o);
+// walls: the mirror, when some plane is a compression-only wall (else null).
 template <int D>
-std::unique_ptr<Pass<D>> make_continuity_pass(const PairFlags& flags, const PairPassOptions& o);
+std::unique_ptr<Pass<D>> make_continuity_pass(const PairFlags& flags, const PairPassOptions& o,
+                                              std::shared_ptr<const MirrorGhosts<D>> walls);
 template <int D>
 std::unique_ptr<Pass<D>> make_momentum_pass(const PairFlags& flags, const PairPassOptions& o);
 template <int D>

@@ -33,9 +33,14 @@ SceneEffects scene_effects(const SceneSpec& scene, int dim) {
   for (const auto& pl : scene.planes) {
     if (!(pl.friction >= 0))
       throw SceneError("friction", "plane '" + pl.name + "': friction must be >= 0");
-    if (pl.friction > 0 && pl.kind == PlaneKind::NoSlip)
+    if (pl.friction > 0 && pl.slip == PlaneSlip::NoSlip)
       throw SceneError("friction", "plane '" + pl.name + "': friction applies to a free-slip wall (a no-slip wall already holds its particles)");
+    if (pl.kind == PlaneKind::Symmetry && pl.slip == PlaneSlip::NoSlip)
+      throw SceneError("slip", "plane '" + pl.name + "': a symmetry plane is free-slip (a no-slip plane is a wall)");
+    if (pl.kind == PlaneKind::Symmetry && pl.friction > 0)
+      throw SceneError("friction", "plane '" + pl.name + "': a symmetry plane has no friction");
     if (pl.friction > 0) fs.friction = true;
+    if (pl.kind == PlaneKind::Wall) out.walls = true;
   }
   out.multibody = scene.bodies.size() > 1;
   out.contact = out.multibody && scene.contact == ContactMode::CompressionOnly;

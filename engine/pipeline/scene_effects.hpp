@@ -17,6 +17,7 @@ struct SceneEffects {
   PairFlags continuity;   // the continuity pass (its volume form applies with one body too)
   bool multibody = false;
   bool contact = false;   // compression-only contact between bodies
+  bool walls = false;     // compression-only walls (boundaries/wall_contact.hpp)
   bool leapfrog = true;
   std::vector<std::string> notes;  // remarks for describe()
 };

@@ -61,7 +61,7 @@ SceneSpec scene(bool output) {
     b.v.assign(b.x.size(), {0, k ? -200.0 : 0.0, 0});
     s.bodies.push_back(b);
   }
-  s.planes.push_back({"floor", {0, 0, 0}, {0, 1, 0}, PlaneKind::FreeSlip});
+  s.planes.push_back({"floor", {0, 0, 0}, {0, 1, 0}, PlaneKind::Wall});
   if (output) {
     s.output.dir = (work() / "out").string();
     s.output.name = "fuzz";

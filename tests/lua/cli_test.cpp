@@ -19,7 +19,7 @@ TEST_CASE("a misspelt option stops the deck with file:line and a suggestion", "[
   const auto r = test::run_sphlua("decks/errors/misspelt_option.lua" + out_option(test::scratch_dir("out")));
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Contains("decks/errors/misspelt_option.lua:6: sph.simulation: unknown option 'alpah' in "
-                             "'viscosity' (did you mean 'alpha'? known: alpha, alpha_min, beta, decay, eta, switch)"));
+                             "'viscosity' (did you mean 'alpha'? known: alpha, alpha_min, beta, decay, eta, shock_xi, switch)"));
 }
 
 TEST_CASE("an unknown command-line parameter lists the known ones", "[cli]") {

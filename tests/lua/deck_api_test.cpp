@@ -440,7 +440,15 @@ local sim = sph.simulation{ dim = 2, max_steps = 1 }
   CHECK_THAT(plane("sim:plane{ name = 'floor', point = { 0, 0 }, normal = { 0, 1, 0 } }"),
              Contains("option 'normal' must be an array of 1 to 2 numbers, got 3 values"));
   CHECK_THAT(plane("sim:plane{ name = 'floor', point = { 0, 0 }, normal = { 0, 1 }, kind = 'sticky' }"),
-             Contains("option 'kind' must be one of 'free-slip', 'no-slip', got 'sticky'"));
+             Contains("option 'kind' must be one of 'wall', 'bonded', 'symmetry', 'free-slip', 'no-slip', got 'sticky'"));
+  CHECK_THAT(plane("sim:plane{ name = 'floor', point = { 0, 0 }, normal = { 0, 1 }, kind = 'symmetry', slip = 'no-slip' }"),
+             Contains("sim:plane: option 'slip' must be free-slip on a symmetry plane"));
+  CHECK_THAT(plane("sim:plane{ name = 'floor', point = { 0, 0 }, normal = { 0, 1 }, kind = 'symmetry', friction = 0.2 }"),
+             Contains("sim:plane: option 'friction' must be 0 on a symmetry plane"));
+  CHECK_THAT(plane("sim:plane{ name = 'floor', point = { 0, 0 }, normal = { 0, 1 }, kind = 'no-slip', slip = 'free-slip' }"),
+             Contains("sim:plane: option 'slip' cannot be given with kind = \"free-slip\" or \"no-slip\" (the old spelling"));
+  CHECK_THAT(plane("sim:plane{ name = 'floor', point = { 0, 0 }, normal = { 0, 1 }, slip = 'sticky' }"),
+             Contains("option 'slip' must be one of 'free-slip', 'no-slip', got 'sticky'"));
   CHECK_THAT(plane("sim:plane{ name = 'floor', normal = { 0, 1 } }"), Contains("missing required option 'point'"));
   CHECK_THAT(plane("sim:plane{ name = 'floor', point = { 0, 0 }, normal = { 0, 1 }, friction = -0.1 }"),
              Contains("plane.lua:3: sim:plane: option 'friction' must be >= 0"));
@@ -449,11 +457,80 @@ local sim = sph.simulation{ dim = 2, max_steps = 1 }
   const auto ok = run_text("plane_ok.lua", head + R"(
 sim:plane{ name = "floor", point = { 0, 0 }, normal = { 0, 1 }, kind = "no-slip" }
 sim:plane{ name = "left", point = { 0 }, normal = { 1 } }
+sim:plane{ name = "right", point = { 0.01 }, normal = { -1 }, kind = "bonded", slip = "no-slip" }
+sim:plane{ name = "top", point = { 0, 0.01 }, normal = { 0, -1 }, kind = "symmetry" }
 sim:body{ name = "block", material = al, shape = sph.rectangle{ min = { 0, 0 }, max = { 0.01, 0.01 } }, dx = 0.001 }
 sim:run()
 )");
   INFO(ok.message);
   CHECK(ok.ok);
+  // no kind: a compression-only wall; the old spelling is a bonded plane
+  // with that slip; --dry-run names each plane's kind
+  const auto dry = run_text("plane_dry.lua", head + R"(
+sim:plane{ name = "floor", point = { 0, 0 }, normal = { 0, 1 }, slip = "no-slip" }
+sim:plane{ name = "left", point = { 0 }, normal = { 1 }, kind = "free-slip" }
+sim:plane{ name = "right", point = { 0.01 }, normal = { -1 }, kind = "no-slip" }
+sim:plane{ name = "top", point = { 0, 0.01 }, normal = { 0, -1 }, kind = "symmetry" }
+sim:body{ name = "block", material = al, shape = sph.rectangle{ min = { 0, 0 }, max = { 0.01, 0.01 } }, dx = 0.001 }
+sim:run()
+)", [] { test::DeckOptions o; o.dry_run = true; return o; }());
+  INFO(dry.message);
+  CHECK_THAT(dry.out, Contains("plane 'floor': wall (compression-only: pushes, never pulls), no-slip"));
+  CHECK_THAT(dry.out, Contains("plane 'left': bonded wall (holds tension), free-slip"));
+  CHECK_THAT(dry.out, Contains("plane 'right': bonded wall (holds tension), no-slip"));
+  CHECK_THAT(dry.out, Contains("plane 'top': symmetry plane, free-slip"));
+  CHECK_THAT(dry.out, Contains("compression-only walls"));
+}
+
+TEST_CASE("the step view gives each plane's force on each body", "[hooks][planes]") {
+  // A block falls onto the floor at 10 m/s: the floor pushes it up while in
+  // contact, the ceiling far above never touches it; s:wall_force with a
+  // body and without one agree (one body), and a plane's series is written.
+  const auto r = run_text("wall_force.lua", R"(
+local al = sph.material{ name = "al", rho0 = 2700, eos = { kind = "linear", K = 70e9 } }
+local sim = sph.simulation{ dim = 2, max_steps = 15, viscosity = false }
+local b = sim:body{ name = "block", material = al, dx = 0.001, velocity = { 0, -10 },
+  shape = sph.rectangle{ min = { 0, 0 }, max = { 0.01, 0.005 } } }
+sim:plane{ name = "floor", point = { 0, 0 }, normal = { 0, 1 } }
+sim:plane{ name = "ceiling", point = { 0, 1 }, normal = { 0, -1 } }
+local up, touching = 0, true
+sim:on_step{ every = 1, function(s)
+  local f = s:wall_force("floor", b)
+  assert(f[2] == s:wall_force("floor")[2] and f[1] == s:wall_force("floor", "block")[1])
+  assert(s:wall_force("ceiling")[2] == 0 and not s:wall_contact("ceiling", b))
+  assert(s:wall_heat("floor") == 0)
+  if s.step > 0 then up = math.min(up == 0 and math.huge or up, f[2]); touching = touching and s:wall_contact("floor", b) end
+end }
+sim:run()
+local t, f = sim:series("wall_force.floor")
+assert(#t == 16, "one value per step and the start: " .. #t)
+sim:report("smallest_push", up)
+sim:report("touching", touching and 1 or 0)
+)");
+  INFO(r.message);
+  REQUIRE(r.ok);
+  CHECK(r.record.metrics.at("smallest_push") > 0);
+  CHECK(r.record.metrics.at("touching") == 1);
+  const auto bad = run_text("wall_force_bad.lua", R"(
+local al = sph.material{ name = "al", rho0 = 2700, eos = { kind = "linear", K = 70e9 } }
+local sim = sph.simulation{ dim = 2, max_steps = 1 }
+sim:body{ name = "block", material = al, dx = 0.001, shape = sph.rectangle{ min = { 0, 0 }, max = { 0.01, 0.005 } } }
+sim:plane{ name = "floor", point = { 0, 0 }, normal = { 0, 1 } }
+sim:on_step{ every = 1, function(s) s:wall_force("flor") end }
+sim:run()
+)");
+  CHECK_FALSE(bad.ok);
+  CHECK_THAT(bad.message, Contains("unknown plane 'flor'") && Contains("floor"));
+  const auto taken = run_text("wall_series.lua", R"(
+local al = sph.material{ name = "al", rho0 = 2700, eos = { kind = "linear", K = 70e9 } }
+local sim = sph.simulation{ dim = 2, max_steps = 1 }
+sim:body{ name = "block", material = al, dx = 0.001, shape = sph.rectangle{ min = { 0, 0 }, max = { 0.01, 0.005 } } }
+sim:plane{ name = "floor", point = { 0, 0 }, normal = { 0, 1 } }
+sim:on_step{ every = 1, function(s) s:record("wall_force.floor", 1) end }
+sim:run()
+)");
+  CHECK_FALSE(taken.ok);
+  CHECK_THAT(taken.message, Contains("names starting with 'wall_force.' are the engine's own"));
 }
 
 TEST_CASE("checkpoint and guard options are checked", "[options][checkpoint]") {

@@ -100,7 +100,7 @@ TEST_CASE("pipeline: a disabled effect has no pass and no field", "[pipeline]") 
   {
     SceneSpec s = bare();
     elastic(s);
-    s.planes = {PlaneSpec{"wall", {0, -1e-3, 0}, {0, 1, 0}, PlaneKind::FreeSlip}};
+    s.planes = {PlaneSpec{"wall", {0, -1e-3, 0}, {0, 1, 0}, PlaneKind::Wall}};
     const auto sim = Simulation::create(s);
     CHECK_FALSE(has(sim->passes(), "wall_friction"));
     CHECK_FALSE(has(sim->passes(), "gradient_correction"));

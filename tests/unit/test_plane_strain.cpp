@@ -83,7 +83,7 @@ TEST_CASE("volume-form continuity: same rods physics, exact for uniform mass", "
   rod.x = lattice_fill(*make_segment(-0.1, 0.0), 1, rod.dx);
   rod.v.assign(rod.x.size(), {10.0, 0, 0});
   s.bodies = {rod};
-  s.planes.push_back({"wall", {0, 0, 0}, {-1, 0, 0}, PlaneKind::FreeSlip});
+  s.planes.push_back({"wall", {0, 0, 0}, {-1, 0, 0}, PlaneKind::Wall});
   auto a = Simulation::create(s);
   s.volume_continuity = true;
   auto b = Simulation::create(s);

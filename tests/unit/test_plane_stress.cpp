@@ -46,9 +46,9 @@ Plateau confined_strip(Planar planar, double t_end) {
   b.x = lattice_fill(*make_rectangle({0, 0, 0}, {L, 4 * dx, 0}), 2, dx);
   b.v.assign(b.x.size(), {-v0, 0, 0});
   s.bodies.push_back(b);
-  s.planes.push_back({"wall", {0, 0, 0}, {1, 0, 0}, PlaneKind::FreeSlip});
-  s.planes.push_back({"bottom", {0, 0, 0}, {0, 1, 0}, PlaneKind::FreeSlip});
-  s.planes.push_back({"top", {0, 4 * dx, 0}, {0, -1, 0}, PlaneKind::FreeSlip});
+  s.planes.push_back({"wall", {0, 0, 0}, {1, 0, 0}, PlaneKind::Wall});
+  s.planes.push_back({"bottom", {0, 0, 0}, {0, 1, 0}, PlaneKind::Symmetry});
+  s.planes.push_back({"top", {0, 4 * dx, 0}, {0, -1, 0}, PlaneKind::Symmetry});
   auto sim = Simulation::create(s);
   sim->run();
   auto& st = sim->state();

@@ -33,7 +33,7 @@ SceneSpec block(double shake, bool correction, double g) {
   s.viscosity.enabled = true;
   s.correction.kind = correction ? CorrectionKind::ShawReid : CorrectionKind::Off;
   s.gravity = {0, -g, 0};
-  if (g != 0) s.planes.push_back({"floor", {0, 0, 0}, {0, 1, 0}, PlaneKind::FreeSlip});
+  if (g != 0) s.planes.push_back({"floor", {0, 0, 0}, {0, 1, 0}, PlaneKind::Wall});
   s.materials.push_back(elastic_al());
   BodySpec b;
   b.name = "block";

@@ -119,7 +119,7 @@ inline SceneSpec colliding_blocks(IntegratorKind integrator = IntegratorKind::Le
     b.v.assign(b.x.size(), {k == 0 ? 0.0 : 30.0, k == 0 ? 0.0 : -300.0, 0});
     s.bodies.push_back(b);
   }
-  s.planes.push_back({"floor", {0, 0, 0}, {0, 1, 0}, PlaneKind::FreeSlip});
+  s.planes.push_back({"floor", {0, 0, 0}, {0, 1, 0}, PlaneKind::Wall});
   return s;
 }
 

@@ -32,7 +32,7 @@ SceneSpec sliding_block(double mu) {
   b.x = lattice_fill(*make_rectangle({0, 0, 0}, {0.2, 0.05, 0}), 2, dx);
   b.v.assign(b.x.size(), {V0, 0, 0});
   s.bodies.push_back(b);
-  PlaneSpec floor{"floor", {0, 0, 0}, {0, 1, 0}, PlaneKind::FreeSlip};
+  PlaneSpec floor{"floor", {0, 0, 0}, {0, 1, 0}, PlaneKind::Wall};
   floor.friction = mu;
   s.planes.push_back(floor);
   return s;
@@ -107,7 +107,7 @@ TEST_CASE("wall friction: mu = 0 on a plane in a friction scene is bitwise frict
   // The floor has mu = 0; a ceiling far above has friction, so the friction
   // pass runs (and must add exact zeros at the floor).
   SceneSpec plain = sliding_block(0.0), with = plain;
-  PlaneSpec ceiling{"ceiling", {0, 1.0, 0}, {0, -1, 0}, PlaneKind::FreeSlip};
+  PlaneSpec ceiling{"ceiling", {0, 1.0, 0}, {0, -1, 0}, PlaneKind::Wall};
   ceiling.friction = 0.5;
   plain.planes.push_back(ceiling);
   plain.planes.back().friction = 0.0;

@@ -35,7 +35,7 @@ TEST_CASE("walls: a rod on a free-slip plane mirrors the two-rod continuum", "[w
     two.dt = 2e-8;
     SceneSpec wall = two;
     wall.bodies.pop_back();
-    wall.planes.push_back({"wall", {0, 0, 0}, {-1, 0, 0}, PlaneKind::FreeSlip});
+    wall.planes.push_back({"wall", {0, 0, 0}, {-1, 0, 0}, PlaneKind::Symmetry});
     auto a = Simulation::create(two), b = Simulation::create(wall);
     a->advance(800);  // 0.8 L / c0: the wave is past the middle of the rod
     b->advance(800);
@@ -71,7 +71,7 @@ TEST_CASE("walls: nothing crosses a plane in a 2-D impact", "[walls]") {
   b.x = lattice_fill(*make_rectangle({-5e-3, 0, 0}, {5e-3, 10e-3, 0}), 2, b.dx);
   b.v.assign(b.x.size(), {0, -200, 0});
   s.bodies.push_back(b);
-  s.planes.push_back({"floor", {0, 0, 0}, {0, 1, 0}, PlaneKind::FreeSlip});
+  s.planes.push_back({"floor", {0, 0, 0}, {0, 1, 0}, PlaneKind::Wall});
   auto sim = Simulation::create(s);
   double ymin = 1;
   sim->add_hook(1, [&](StepView& v) { ymin = std::min(ymin, v.reduce("y", Reduce::Min)); });
