@@ -8,9 +8,11 @@
 --   sphlua decks/taylor2d.lua dx=0.00019 --progress
 --   sphlua decks/taylor2d.lua friction=0.3      Coulomb friction on the wall
 --   sphlua decks/taylor2d.lua planar=plane-stress   a thin sheet instead of a slab
+--   sphlua decks/taylor2d.lua wall=wall         a compression-only wall (docs/contact.md)
 --
--- The wall is a mirror plane at y = 0 (a frictionless rigid wall is a
--- symmetry plane); the bar's first row sits half a spacing above it.
+-- The wall is a mirror plane at y = 0, bonded by default (it acts in
+-- tension too, as the deck's references were computed); the bar's first
+-- row sits half a spacing above it.
 
 local p = sph.params{
   W = 0.0076, L = 0.0254, dx = 0.000384848,
@@ -23,6 +25,7 @@ local p = sph.params{
   correction = "shaw-reid", lambda = 1.0, form = "paper",
   xsph = 0.0,
   friction = 0.0,            -- Coulomb coefficient of the wall; 0 = frictionless
+  wall = "bonded",           -- plane kind: "bonded" | "wall" (compression-only, docs/contact.md)
   planar = "plane-strain",   -- | "plane-stress"
   gradient_correction = false,  -- Randles-Libersky correction of the velocity gradient
   cfl = 0.3,
@@ -54,7 +57,7 @@ local ny = math.ceil(p.L / dx - 1e-9)
 local bar = sim:body{ name = "bar", material = steel, dx = dx,
   shape = sph.rectangle{ min = { -p.W / 2 - dx / 2, 0 }, max = { -p.W / 2 + (nx - 0.5) * dx, ny * dx } },
   velocity = { 0, -p.v0 } }
-sim:plane{ name = "wall", point = { 0, 0 }, normal = { 0, 1 }, kind = "free-slip", friction = p.friction }
+sim:plane{ name = "wall", point = { 0, 0 }, normal = { 0, 1 }, kind = p.wall, slip = "free-slip", friction = p.friction }
 
 local ke0
 sim:on_step{ every = 20, function(s)

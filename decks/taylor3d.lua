@@ -8,9 +8,11 @@
 --   sphlua decks/taylor3d.lua dx=0.0002 --progress    about 1.3e5 particles
 --   sphlua decks/taylor3d.lua correction=off
 --   sphlua decks/taylor3d.lua eos=mie-grueneisen      copper's Hugoniot instead of the linear EOS
+--   sphlua decks/taylor3d.lua wall=wall               a compression-only wall (docs/contact.md)
 --
--- The wall is a mirror plane at z = 0 (frictionless rigid wall = symmetry
--- plane); the bar's first layer sits half a spacing above it.
+-- The wall is a frictionless mirror plane at z = 0, bonded by default (it
+-- acts in tension too, as the deck's references were computed); the bar's
+-- first layer sits half a spacing above it.
 
 local p = sph.params{
   L = 0.0324, R = 0.0032, dx = 0.0004,
@@ -23,6 +25,7 @@ local p = sph.params{
   av = true, alpha = 1.0, beta = 1.0,
   correction = "shaw-reid", lambda = 1.0, form = "paper",
   switch = "none",
+  wall = "bonded",        -- plane kind: "bonded" | "wall" (compression-only, docs/contact.md)
   cfl = 0.3,
   t_end = 9e-5,           -- at rest by about 80 us
   snapshots = 10,
@@ -54,7 +57,7 @@ local bar = sim:body{ name = "bar", material = copper, dx = dx,
   shape = sph.cylinder{ base = { 0, 0, 0 }, axis = { 0, 0, 1 }, radius = p.R, length = p.L },
   origin = { -dx * math.floor(p.R / dx + 0.5), -dx * math.floor(p.R / dx + 0.5), 0 },
   velocity = { 0, 0, -p.v0 } }
-sim:plane{ name = "wall", point = { 0, 0, 0 }, normal = { 0, 0, 1 }, kind = "free-slip" }
+sim:plane{ name = "wall", point = { 0, 0, 0 }, normal = { 0, 0, 1 }, kind = p.wall, slip = "free-slip" }
 
 local ke0
 sim:on_step{ every = 20, function(s)
