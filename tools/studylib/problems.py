@@ -19,6 +19,8 @@ OPTIONS = [
     ("shepard", "AV + correction, Shepard", {"av": "true", "correction": "shaw-reid", "form": "shepard"}),
     ("cons", "AV + correction, conservative", {"av": "true", "correction": "shaw-reid", "form": "conservative"}),
     ("mm97", "AV, Morris-Monaghan switch", {"av": "true", "correction": "off", "switch": "morris-monaghan"}),
+    ("balsara", "AV, Balsara switch", {"av": "true", "correction": "off", "switch": "balsara"}),
+    ("shock", "AV, shock switch", {"av": "true", "correction": "off", "switch": "shock"}),
 ]
 OPTION_LABEL = {k: label for k, label, _ in OPTIONS}
 # Parameters an option may leave unset in a deck that lacks them (AV off does
@@ -85,6 +87,27 @@ COMMON_AXES = [
     # the predictor-corrector costs two force evaluations a step: in --quick only where cheap (P1)
     Axis("integrator", ["leapfrog", "predictor-corrector"], options=["av", "sr"], quick=False),
 ]
+
+# The benchmarks' option sets (the switches added for the wall rebound are
+# not run on them: their tables and cached runs stay as they were).
+BENCHMARK_OPTIONS = ["noav", "av", "sr", "shepard", "cons", "mm97"]
+
+# The wall rebound (decks/drop.lua) in each dimension: every option.
+def _drop(dim, full, quick, title, reference_text):
+    return Problem(
+        key=f"W{dim}", deck="drop.lua", title=title,
+        res_param="n", full=full, quick=quick,
+        dx=lambda n, p: 0.01 / float(n),
+        quantity="ke_recovery", reference=1.0, reference_text=reference_text,
+        fixed={"dim": str(dim), "snapshots": "1"},
+        columns=["ke_recovery", "ke_total_recovery", "rebound_velocity_err", "contact_time_err",
+                 "energy_drift_max", "min_internal_energy_J", "min_specific_internal_energy"],
+        history=("ke", "kinetic energy / initial", True), pick_res=10,
+        note="ke_recovery: the rigid-body kinetic energy after the release over the impact's (the restitution "
+             "squared); ke_total_recovery: all kinetic energy, mean over the free flight; contact_time_err "
+             "against 2 L / c0 (rod) or Hertz (disc, sphere). docs/contact.md reads this table.",
+    )
+
 
 PROBLEMS = [
     Problem(
@@ -195,4 +218,13 @@ PROBLEMS = [
         peer_note="PySPH with Mie-Grueneisen blows up after about 190 steps; its row is the shipped "
                   "stiffened-gas input (tools/pysph/README.md).",
     ),
+    _drop(1, [10, 20, 40, 80], [10, 20], "W1 elastic rod dropped on a wall (1-D)",
+          "analytic: the rod leaves at v0 with all its kinetic energy (1-D wave theory)"),
+    _drop(2, [10, 20, 40], [10], "W2 elastic disc dropped on a wall (2-D)",
+          "quasi-static Hertz: all kinetic energy comes back"),
+    _drop(3, [6, 10], [6], "W3 elastic sphere dropped on a wall (3-D)",
+          "quasi-static Hertz: all kinetic energy comes back"),
 ]
+for _p in PROBLEMS:
+    if not _p.key.startswith("W") and _p.options == [k for k, _, _ in OPTIONS]:
+        _p.options = list(BENCHMARK_OPTIONS)
