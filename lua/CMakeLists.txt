@@ -9,15 +9,20 @@ add_library(sphlua_lua STATIC
   convert.cpp
   deck_runner.cpp
   environment.cpp
+  field_list.cpp
   geometry.cpp
   handles.cpp
   hooks.cpp
+  interrupt.cpp
   lua_values.cpp
   materials.cpp
+  model_list.cpp
+  model_params.cpp
   options.cpp
   params.cpp
   sandbox.cpp
   planes.cpp
+  resources.cpp
   simulation_binding.cpp
   step_view.cpp
   suggest.cpp

@@ -5,45 +5,38 @@
 #pragma once
 #include <array>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
+
+#include "models/parameters.hpp"
 
 namespace sphlua {
 
 using Vec3 = std::array<double, 3>;
 
-// Tait: P = rho0 c0^2 / gamma ((rho/rho0)^gamma - 1) (gamma = 1: the
-// stiffened-gas / isothermal P = c0^2 (rho - rho0)); ideal gas P = (gamma - 1) rho e.
-enum class EosKind { Linear, MieGruneisen, Tait, IdealGas };
-// Tensile branch of Mie-Grueneisen (docs/formulation.md 4): linear a0*eta (default,
-// Libersky et al. 1993) or the seed paper's a0*eta^3.
-enum class MgTension { Linear, Cubic };
-
+// A material's models by name, with their parameters as the deck gave them
+// (models/registry.hpp lists the kinds and their parameters: sphlua
+// --list-models, docs/models.md).
 struct EosSpec {
-  EosKind kind = EosKind::Linear;
-  double K = 0.0;      // linear: bulk modulus [Pa]
-  double C = 0.0;      // Mie-Grueneisen: bulk sound speed [m/s]
-  double S = 0.0;      // Mie-Grueneisen: Hugoniot slope
-  double Gamma = 0.0;  // Mie-Grueneisen: Grueneisen coefficient
-  MgTension tension = MgTension::Linear;
-  double c0 = 0.0;     // Tait: reference sound speed [m/s]
-  double gamma = 0.0;  // Tait exponent (>= 1) or ideal-gas ratio of specific heats (> 1)
-};
-
-enum class StrengthKind { None, Elastic, VonMises, JohnsonCook };
-
-// Johnson & Cook (1983): Y = (A + B eps_p^n) (1 + C ln(epsdot / epsdot0)) (1 - T*^m),
-// T* = (T - T_room) / (T_melt - T_room), T = T_room + e / cv.
-struct JohnsonCookSpec {
-  double A = 0, B = 0, n = 1, C = 0, epsdot0 = 1.0, m = 1, T_room = 293.0, T_melt = 0, cv = 0;
+  std::string kind = "linear";
+  ModelParams params;
+  // EosSpec::of("mie-grueneisen", {{"C", 3630}, {"S", 1.8}, {"Gamma", 1.81}})
+  static EosSpec of(std::string kind, std::map<std::string, double> numbers = {},
+                    std::map<std::string, std::string> words = {}) {
+    return {std::move(kind), {std::move(numbers), std::move(words)}};
+  }
 };
 
 struct StrengthSpec {
-  StrengthKind kind = StrengthKind::None;
-  double mu = 0.0;          // shear modulus [Pa]
-  double yield = 0.0;       // von Mises initial yield stress [Pa]
-  double hardening = 0.0;   // von Mises linear isotropic hardening modulus H: Y = yield + H eps_p
-  JohnsonCookSpec jc;
+  std::string kind = "none";  // "none": a fluid
+  ModelParams params;
+  bool any() const { return kind != "none"; }
+  // StrengthSpec::of("von-mises", {{"mu", 80e9}, {"yield", 0.6e9}})
+  static StrengthSpec of(std::string kind, std::map<std::string, double> numbers = {},
+                         std::map<std::string, std::string> words = {}) {
+    return {std::move(kind), {std::move(numbers), std::move(words)}};
+  }
 };
 
 struct MaterialSpec {
@@ -139,6 +132,9 @@ struct BodySpec {
   std::vector<Vec3> x;           // particle positions (components beyond dim are 0)
   std::vector<Vec3> v;           // initial velocities, same length as x
   bool fixed = false;            // prescribed motion: velocity stays v, not integrated
+  // >= 0: x and v hold a sample of the body (its first site), and the body
+  // has `count` particles (--dry-run describes a scene without filling it).
+  long count = -1;
 };
 
 struct OutputSpec {
@@ -163,11 +159,21 @@ struct GuardSpec {
   Vec3 domain_min{0, 0, 0}, domain_max{0, 0, 0};
   double max_speed = 0.0;     // 0: 100 x max(largest initial speed, largest initial sound speed)
   double dt_collapse = 1e-6;  // the run stops when dt < dt_collapse x the first dt
+  // The run stops when reaching t_end from the current dt would take more
+  // steps than this (a runaway sound speed or velocity: K = 1e30 gives dt =
+  // 3e-18 s). 1e8 steps is far beyond any run this engine does in a day.
+  double max_projected_steps = 1e8;
 };
 
 // The out-of-plane state of a 2-D scene: plane strain (eps_zz = 0, S_zz an
 // unknown) or plane stress (sigma_zz = 0, eps_zz solved; physics/plane_stress.hpp).
 enum class Planar { Strain, Stress };
+
+// An optional pass the deck enabled by name (models/registry.hpp PassModel).
+struct OptionalPassSpec {
+  std::string name;
+  ModelParams params;
+};
 
 struct SceneSpec {
   int dim = 0;
@@ -202,6 +208,7 @@ struct SceneSpec {
   std::vector<PlaneSpec> planes;
   std::vector<MaterialSpec> materials;
   std::vector<BodySpec> bodies;
+  std::vector<OptionalPassSpec> passes;  // each at the end of its stage, in this order
   OutputSpec output;
   GuardSpec guards;
 };

@@ -123,12 +123,13 @@ sim:run()
 }
 
 TEST_CASE("a view kept beyond its callback is refused", "[hooks]") {
+  // After the run: an error of the deck's code (exit 1), not "nothing ran".
   const auto msg = failure(run_text("stale.lua", std::string(bar_1d) + R"(
 local kept
 sim:on_step{ function(s) kept = s end }
 sim:run()
 local t = kept.time
-)"));
+)"), ErrorKind::Script);
   CHECK_THAT(msg, Contains("stale.lua:9:"));
   CHECK_THAT(msg, Contains("callback that has returned"));
 }
@@ -166,11 +167,13 @@ TEST_CASE("a dry run describes the scene and ends the deck at sim:run", "[run]")
 TEST_CASE("results before the run, and running twice, are errors", "[run]") {
   CHECK_THAT(failure(run_text("early.lua", std::string(bar_1d) + "sim:series('x')\n")),
              Contains("early.lua:5: sim:series: sim:series() is available only after sim:run()"));
-  CHECK_THAT(failure(run_text("twice.lua", std::string(bar_1d) + "sim:run()\nsim:run()\n")),
+  // After a run these are errors of the deck's code (exit 1): output was written.
+  CHECK_THAT(failure(run_text("twice.lua", std::string(bar_1d) + "sim:run()\nsim:run()\n"), ErrorKind::Script),
              Contains("twice.lua:6: sim:run: was already called"));
-  CHECK_THAT(failure(run_text("late.lua", std::string(bar_1d) + "sim:run()\nsim:on_step{ function() end }\n")),
+  CHECK_THAT(failure(run_text("late.lua", std::string(bar_1d) + "sim:run()\nsim:on_step{ function() end }\n"),
+                     ErrorKind::Script),
              Contains("late.lua:6: sim:on_step: callbacks must be registered before sim:run()"));
-  CHECK_THAT(failure(run_text("noseries.lua", std::string(bar_1d) + "sim:run()\nsim:series('kee')\n")),
+  CHECK_THAT(failure(run_text("noseries.lua", std::string(bar_1d) + "sim:run()\nsim:series('kee')\n"), ErrorKind::Script),
              Contains("no series 'kee' was recorded (none known)"));
 }
 
@@ -231,11 +234,11 @@ TEST_CASE("material options are checked per EOS and strength kind", "[options]")
   CHECK_THAT(mat("eos = { kind = 'mie-grueneisen', C = 5000, S = 1.5, gamma = 2 }"),
              Contains("option 'eos.gamma' applies to kinds 'tait', 'ideal-gas' only, this one is 'mie-grueneisen'"));
   CHECK_THAT(mat("eos = { kind = 'ideal-gas', gamma = 1.4 }, strength = { kind = 'elastic', mu = 1 }"),
-             Contains("option 'strength' must be absent: an ideal gas has no strength"));
+             Contains("option 'strength' must be absent: a material with the ideal gas EOS has no strength"));
   CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'johnson-cook', mu = 1, A = 1, B = 1 }"),
              Contains("missing required option 'strength.n'"));
   CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'johnson-cook', mu = 1, A = 1, B = 1, n = 0.3, cv = 400 }"),
-             Contains("missing required option 'strength.T_melt' (thermal softening is on: cv > 0)"));
+             Contains("option 'strength.T_melt' is required: thermal softening is on (cv > 0)"));
   CHECK_THAT(mat("eos = { kind = 'linear', K = 1 }, strength = { kind = 'johnson-cook', mu = 1, A = 1, B = 1, n = 0.3, "
                  "cv = 400, T_melt = 200 }"),
              Contains("option 'strength.T_melt' must exceed T_room (293), got 200"));
