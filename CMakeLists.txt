@@ -13,6 +13,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SPHLUA_OPENMP "Use OpenMP threads when available" ON)
 option(SPHLUA_WERROR "Treat warnings as errors" OFF)
+# The engine and the Lua layer are libraries a host links (cmake/package.cmake
+# installs them); OFF builds them static.
+option(BUILD_SHARED_LIBS "Build the sphlua libraries shared (OFF: static)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -54,6 +57,7 @@ add_subdirectory(engine)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lua/CMakeLists.txt)
   add_subdirectory(lua)
 endif()
+include(cmake/package.cmake)
 
 include(CTest)
 # A build with effects compiled out (SPHLUA_WITHOUT, engine/CMakeLists.txt)

@@ -1,6 +1,6 @@
 # sphlua_engine: the SPH engine. It never includes Lua (checked below).
 file(GLOB_RECURSE SPHLUA_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(sphlua_engine STATIC ${SPHLUA_ENGINE_SOURCES})
+add_library(sphlua_engine ${SPHLUA_ENGINE_SOURCES})  # shared or static: BUILD_SHARED_LIBS
 target_include_directories(sphlua_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphlua_engine
   PUBLIC Eigen3::Eigen

@@ -1,6 +1,6 @@
 # sphlua_lua: the deck API (global `sph`) over engine/api. The dependency goes
 # one way only: engine/ never includes Lua (checked in engine/CMakeLists.txt).
-add_library(sphlua_lua STATIC
+add_library(sphlua_lua
   api.cpp
   bodies.cpp
   checkpoint_binding.cpp
@@ -22,7 +22,8 @@ add_library(sphlua_lua STATIC
   step_view.cpp
   suggest.cpp
   summary.cpp)
-target_include_directories(sphlua_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# include/: the public headers of the Lua layer, installed as they are.
+target_include_directories(sphlua_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # PUBLIC: the tests link only sphlua_lua and use the engine API, Lua and json.
 target_link_libraries(sphlua_lua
   PUBLIC sphlua_engine PkgConfig::LUA nlohmann_json::nlohmann_json

@@ -23,6 +23,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/regression/decks.cmake OPTIONAL)
 # The accuracy-against-cost study, --quick (tools/study.py).
 include(${CMAKE_CURRENT_SOURCE_DIR}/regression/study.cmake)
 
+# The installed package and the examples against it (tests/install/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/install/install.cmake)
+
 # ctest runs tests side by side (-j2): one engine thread each, so that they do
 # not oversubscribe the cores (OpenMP threads spin at barriers). The tests of
 # threading and of --threads set their own thread count.

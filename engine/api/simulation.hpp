@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "api/scene.hpp"
+#include "scene.hpp"
 
 namespace sphlua {
 

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "api/scene.hpp"
+#include "../api/scene.hpp"  // relative: the installed tree has the same layout
 
 namespace sphlua {
 

@@ -1,0 +1,62 @@
+# cmake -P: the steps of the install test (install.cmake says what it shows).
+# Each step stops the test with the command's output when it fails.
+cmake_minimum_required(VERSION 3.20)
+set(PREFIX ${WORK_DIR}/prefix)
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+
+function(step what)
+  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "install test: ${what} failed (${rc}):\n${ARGN}\n${out}\n${err}")
+  endif()
+  message(STATUS "install test: ${what}: ok")
+  set(step_output "${out}" PARENT_SCOPE)
+endfunction()
+
+function(expect what text)
+  string(FIND "${step_output}" "${text}" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "install test: ${what}: expected '${text}' in:\n${step_output}")
+  endif()
+endfunction()
+
+step("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX})
+
+# What is installed, and what is not: no internal header.
+foreach(f ${LIBDIR}/cmake/sphlua/sphluaConfig.cmake ${LIBDIR}/pkgconfig/sphlua.pc include/sphlua/sphlua.hpp
+          include/sphlua/api/simulation.hpp include/sphlua/version.hpp bin/sphlua)
+  if(NOT EXISTS ${PREFIX}/${f})
+    message(FATAL_ERROR "install test: ${f} is not installed")
+  endif()
+endforeach()
+file(GLOB_RECURSE installed_headers ${PREFIX}/include/*)
+foreach(h IN LISTS installed_headers)
+  file(STRINGS ${h} includes REGEX "^#include")
+  foreach(line IN LISTS includes)
+    # the standard library, another public header, or a file next to it: nothing else
+    if(NOT line MATCHES "^#include (<[a-z_]+>|<sphlua/[a-z_/]+\\.hpp>|\"[a-z_./]+\\.hpp\")")
+      message(FATAL_ERROR "install test: ${h} includes what a host may not have: ${line}")
+    endif()
+  endforeach()
+endforeach()
+file(GLOB_RECURSE internal ${PREFIX}/include/*engine_impl* ${PREFIX}/include/*pass.hpp ${PREFIX}/include/*particles*)
+if(internal)
+  message(FATAL_ERROR "install test: internal headers installed: ${internal}")
+endif()
+
+# The executable finds its libraries from the prefix (no LD_LIBRARY_PATH).
+step("installed sphlua --version" ${PREFIX}/bin/sphlua --version)
+expect("installed sphlua --version" "sphlua ")
+step("installed sphlua, a dry run" ${PREFIX}/bin/sphlua decks/rods.lua n=20 --dry-run)
+
+# Every installed header alone, -Werror.
+step("configure the header check" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/headers -B ${WORK_DIR}/headers
+     -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_CXX_COMPILER=${CXX} -DSPHLUA_INCLUDE_DIR=${PREFIX}/include)
+step("every installed header alone, -Wall -Wextra -Werror" ${CMAKE_COMMAND} --build ${WORK_DIR}/headers -j2)
+
+# pkg-config: the flags a host builds with.
+set(ENV{PKG_CONFIG_PATH} ${PREFIX}/${LIBDIR}/pkgconfig)
+step("pkg-config --cflags --libs sphlua" pkg-config --cflags --libs sphlua)
+expect("pkg-config" "-lsphlua_engine")
