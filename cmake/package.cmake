@@ -7,7 +7,7 @@
 #
 # The public surface is the engine's API (a scene as plain data, the
 # simulation and its step view, shapes and the lattice fill, the thread
-# count), and the public headers of the Lua layer (lua/include/sphlua/). The pass
+# count) and the Lua layer's host API (lua/include/sphlua/). The pass
 # machinery, the particle storage, Eigen, HDF5, Lua's headers, fmt and json
 # are not in it: a host compiles with nothing but include/ and the standard
 # library. The build tree keeps its own usage requirements (the tests include

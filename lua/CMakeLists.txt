@@ -7,11 +7,13 @@ add_library(sphlua_lua
   boundary.cpp
   context.cpp
   convert.cpp
+  deck_host.cpp
   deck_runner.cpp
   environment.cpp
   geometry.cpp
   handles.cpp
   hooks.cpp
+  host_functions.cpp
   lua_values.cpp
   materials.cpp
   options.cpp
@@ -22,13 +24,14 @@ add_library(sphlua_lua
   step_view.cpp
   suggest.cpp
   summary.cpp)
-# include/: the public headers of the Lua layer, installed as they are.
+# include/: the public headers (sphlua/deck.hpp), installed as they are.
 target_include_directories(sphlua_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # PUBLIC: the tests link only sphlua_lua and use the engine API, Lua and json.
 target_link_libraries(sphlua_lua
   PUBLIC sphlua_engine PkgConfig::LUA nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt)
 
+# The executable is a host like any other: the public API and the libraries.
 add_executable(sphlua main.cpp)
 target_link_libraries(sphlua PRIVATE sphlua_lua CLI11::CLI11)
 set_target_properties(sphlua PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

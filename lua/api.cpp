@@ -22,7 +22,7 @@ int sph_index(lua_State* L) {
 
 }  // namespace
 
-void register_deck_api(lua_State* L) {
+void push_deck_api(lua_State* L) {
   const DeckContext& ctx = DeckContext::get(L);
   lua_newtable(L);
   const int sph = lua_gettop(L);
@@ -31,6 +31,7 @@ void register_deck_api(lua_State* L) {
   register_geometry(L, sph);
   register_step_view(L);
   register_simulation(L, sph);
+  register_host_functions(L, sph);
   lua_pushstring(L, sphlua::version());
   lua_setfield(L, sph, "version");
   lua_pushboolean(L, ctx.config.dry_run);
@@ -44,6 +45,10 @@ void register_deck_api(lua_State* L) {
   lua_pushcfunction(L, (guarded<"sph", sph_index>));
   lua_setfield(L, -2, "__index");
   lua_setmetatable(L, sph);
+}
+
+void register_deck_api(lua_State* L) {
+  push_deck_api(L);
   lua_setglobal(L, "sph");
 }
 

@@ -22,7 +22,9 @@ void register_geometry(lua_State* L, int sph);    // geometry.cpp
 void register_step_view(lua_State* L);            // step_view.cpp
 void register_simulation(lua_State* L, int sph);  // simulation_binding.cpp
 
-// Installs the whole `sph` table (all of the above) as a global.
+// Pushes the whole `sph` table (all of the above); register_deck_api also
+// makes it the global `sph`.
+void push_deck_api(lua_State* L);
 void register_deck_api(lua_State* L);
 
 // simulation_binding.cpp: the simulation a builder method (sim:body,
@@ -42,10 +44,18 @@ int sim_plane(lua_State* L);
 int sim_on_step(lua_State* L);
 void install_hooks(DeckContext& ctx, SimState& sim);
 
+// host_functions.cpp: sph.host.<name> (Deck::function), and the host's step
+// callbacks (Deck::on_step) handed to the engine after the deck's own.
+void register_host_functions(lua_State* L, int sph);
+void install_host_hooks(DeckContext& ctx, SimState& sim);
+
 // checkpoint_binding.cpp: sim:checkpoint{...}, and at sim:run() the
 // checkpoint policy and --restart (after the engine exists, before it runs).
 int sim_checkpoint(lua_State* L);
 void setup_checkpoints(DeckContext& ctx, SimState& sim, lua_State* L);
+
+// simulation_binding.cpp: the table sim:run() returns.
+void push_stats(lua_State* L, const RunStats& stats);
 
 // step_view.cpp: a view over `view`, or over nothing (re-pointed by hooks).
 void push_view(lua_State* L, int sim, StepView* view);

@@ -31,6 +31,12 @@ void DeckContext::note_error(ErrorKind kind, const char* message) {
   last_message = message ? message : "";
 }
 
+}  // namespace sphlua::lua
+
+int sphlua::DeckError::exit_code() const noexcept { return lua::exit_code(kind_); }
+
+namespace sphlua::lua {
+
 int exit_code(ErrorKind kind) {
   switch (kind) {
     case ErrorKind::Usage:

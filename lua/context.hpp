@@ -2,6 +2,7 @@
 // Binding functions fetch it with DeckContext::get(L); nothing is global, so
 // two decks can run in one process (the in-process tests do).
 #pragma once
+#include <exception>
 #include <iosfwd>
 #include <memory>
 #include <mutex>
@@ -57,6 +58,10 @@ struct DeckContext {
   // raised once the engine call returns. The mutex serialises the Lua calls.
   std::mutex callback_mutex;
   std::string callback_error;
+
+  // What a host's on_step callback threw (Deck::on_step): Deck::run rethrows
+  // it as it is once the deck has failed because of it.
+  std::exception_ptr host_exception;
 
   ErrorKind last_kind = ErrorKind::Script;
   std::string last_message;

@@ -1,5 +1,6 @@
 // What a deck run takes in (DeckConfig) and what it leaves behind for the
-// summary (DeckRecord). Plain data shared by the runner, main and the tests.
+// summary (DeckRecord, public: sphlua/deck.hpp). Plain data shared by the
+// runner, the host API, main and the tests.
 #pragma once
 #include <map>
 #include <optional>
@@ -7,6 +8,8 @@
 #include <utility>
 #include <variant>
 #include <vector>
+
+#include <sphlua/deck.hpp>
 
 #include "api/simulation.hpp"
 
@@ -30,20 +33,13 @@ struct DeckConfig {
   SandboxConfig sandbox;
   std::string source;  // the deck's text if given here (fuzzer); else read from `path`
   std::string restart;                                      // checkpoint to continue the deck's first run from
+  // What a host adds (Deck::function, Deck::on_step): sph.host.<name>, and
+  // hooks installed on every simulation after the deck's own.
+  std::vector<std::pair<std::string, HostFunction>> functions;
+  std::vector<std::pair<long, StepHook>> hooks;
 };
 
-// A parameter's value keeps the type of its default (integers stay integers).
-using ParamValue = std::variant<bool, long long, double, std::string>;
-
-struct DeckRecord {
-  std::string deck;
-  std::map<std::string, ParamValue> parameters;  // after overrides
-  std::map<std::string, double> metrics;         // sim:report(name, value)
-  bool run_attempted = false;                    // a sim:run() reached the engine
-  std::optional<RunStats> stats;                 // of the last completed run
-  std::string run_error;                         // why the last attempted run failed
-  std::string deck_error;                        // why the deck failed (possibly after its run)
-  bool sandboxed = false;                        // the deck ran in the sandbox
-};
+using sphlua::DeckRecord;
+using sphlua::ParamValue;
 
 }  // namespace sphlua::lua

@@ -73,6 +73,15 @@ DeckRunner::~DeckRunner() {
 
 const DeckRecord& DeckRunner::record() const { return ctx_->record; }
 
+std::vector<SimulationResult> DeckRunner::take_simulations() {
+  std::vector<SimulationResult> out;
+  for (const auto& sim : ctx_->sims)
+    if (sim->engine) out.emplace_back(sim->name, sim->stats, std::shared_ptr<Simulation>(std::move(sim->engine)));
+  return out;
+}
+
+std::exception_ptr DeckRunner::host_exception() const { return ctx_->host_exception; }
+
 void DeckRunner::fail(ErrorKind kind, const std::string& text) {
   std::string message = text;
   if (sandbox_ && sandbox_->explain(message)) kind = ErrorKind::Sandbox;

@@ -1,8 +1,10 @@
-// Loads and runs one deck in a fresh Lua state. Used by main and, in process,
-// by the tests.
+// Loads and runs one deck in a fresh Lua state: what Deck::run (the host
+// API, sphlua/deck.hpp) and the tests build on.
 #pragma once
+#include <exception>
 #include <iosfwd>
 #include <memory>
+#include <vector>
 
 #include "deck.hpp"
 #include "errors.hpp"
@@ -28,6 +30,12 @@ class DeckRunner {
   void run();
 
   const DeckRecord& record() const;
+
+  // After run(): the simulations that reached sim:run(), each with its
+  // engine (the Lua state no longer reaches them), for a DeckResult.
+  std::vector<SimulationResult> take_simulations();
+  // What a host's step callback threw, if one did.
+  std::exception_ptr host_exception() const;
 
  private:
   void fail(ErrorKind kind, const std::string& message);

@@ -5,31 +5,17 @@
 #include <stdexcept>
 #include <string>
 
+#include <sphlua/deck.hpp>
+
 namespace sphlua::lua {
 
-enum class ErrorKind {
-  Usage,   // command line or deck file unusable (missing file, stray override)
-  Syntax,  // the deck does not compile
-  Option,  // a bad option, argument or value: caught before anything runs
-  Script,  // a runtime error in the deck's own Lua code (including callbacks)
-  Run,     // the engine failed numerically (sphlua::RunError)
-  Sandbox, // the sandbox refused a call or a bound was exceeded (sandbox.hpp)
-  Output,  // the run's output could not be written (sphlua::OutputError)
-};
+// The kinds of failure and the error itself are public (sphlua/deck.hpp):
+// a host catches the same DeckError the executable prints.
+using ErrorKind = sphlua::DeckErrorKind;
+using sphlua::DeckError;
 
 // Exit codes of the sphlua executable, one per kind (documented in main.cpp).
 int exit_code(ErrorKind kind);
-
-class DeckError : public std::runtime_error {
- public:
-  DeckError(ErrorKind kind, const std::string& message)
-      : std::runtime_error(message), kind_(kind) {}
-  ErrorKind kind() const { return kind_; }
-  int exit_code() const { return lua::exit_code(kind_); }
-
- private:
-  ErrorKind kind_;
-};
 
 // Thrown inside a binding function for a bad option or argument. The message
 // lacks the location and the function name: the Lua boundary (boundary.hpp)

@@ -18,18 +18,15 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <sphlua/deck.hpp>
+#include <sphlua/parallel/threads.hpp>
 
-#include "api/simulation.hpp"
-#include "parallel/threads.hpp"
-#include "deck_runner.hpp"
 #include "sandbox_options.hpp"
-#include "summary.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using sphlua::lua::DeckConfig;
-using sphlua::lua::DeckError;
+using sphlua::DeckError;
 
 struct Arguments {
   std::string deck;
@@ -39,7 +36,7 @@ struct Arguments {
   bool progress = false;
   long steps = 0;    // > 0: stop after this many steps (benchmarks)
   int threads = 0;   // > 0: engine threads; 0: OMP_NUM_THREADS or all cores
-  sphlua::lua::SandboxConfig sandbox;
+  sphlua::SandboxArguments sandbox;
   std::string restart;
 };
 
@@ -54,31 +51,26 @@ std::string unwritable(const fs::path& dir) {
   return {};
 }
 
-// "v0=20" -> {"v0", "20"}; anything else is a usage error.
-bool split_assignments(const std::vector<std::string>& in, DeckConfig& cfg) {
+// "v0=20" is an override; anything else is a usage error, found before the deck runs.
+bool check_assignments(const std::vector<std::string>& in) {
   for (const std::string& a : in) {
     const auto eq = a.find('=');
     if (eq == std::string::npos || eq == 0) {
       std::cerr << "sphlua: '" << a << "' is not a parameter override; write name=value\n";
       return false;
     }
-    cfg.overrides.emplace_back(a.substr(0, eq), a.substr(eq + 1));
   }
   return true;
 }
 
 int run(const Arguments& args) {
-  DeckConfig cfg;
-  cfg.path = args.deck;
-  cfg.dry_run = args.dry_run;
-  cfg.progress = args.progress;
-  cfg.steps = args.steps;
   if (args.threads > 0) sphlua::set_threads(args.threads);
-  cfg.sandbox = args.sandbox;
-  cfg.restart = args.restart;
-  if (!split_assignments(args.assignments, cfg)) return 2;
+  if (!check_assignments(args.assignments)) return 2;
   const fs::path out_dir = args.out.empty() ? fs::path("out") / fs::path(args.deck).stem() : fs::path(args.out);
-  cfg.out_dir = out_dir.string();
+  sphlua::Deck deck(args.deck);
+  deck.arguments(args.assignments).output(out_dir.string()).dry_run(args.dry_run).progress(args.progress);
+  deck.steps(args.steps).restart(args.restart);
+  if (args.sandbox.enabled) deck.sandbox(args.sandbox.limits);
 
   if (!fs::exists(args.deck)) {
     std::cerr << "sphlua: cannot open deck '" << args.deck << "'\n";
@@ -101,26 +93,27 @@ int run(const Arguments& args) {
     return 2;
   }
 
-  sphlua::lua::DeckRunner runner(cfg, std::cout);
   int status = 0;
+  sphlua::DeckResult result;
   try {
-    runner.run();
+    result = deck.run();
+    std::cout << result.printed << std::flush;
   } catch (const DeckError& e) {
-    std::cout.flush();
+    if (e.partial()) result = *e.partial();
+    std::cout << result.printed << std::flush;
     std::cerr << e.what() << '\n';
     status = e.exit_code();
   }
   // A summary whenever a run was attempted, also if the deck failed later on.
-  const auto& record = runner.record();
-  if (!args.dry_run && (record.run_attempted || !record.metrics.empty())) {
+  if (!args.dry_run && (result.run_attempted || !result.metrics.empty())) {
     const fs::path file = out_dir / "summary.json";
     try {
-      sphlua::lua::write_summary(file, record);
+      result.write_summary(file.string());
     } catch (const std::exception& e) {
       std::cerr << "sphlua: " << e.what() << '\n';
       if (status == 0) status = 1;
     }
-    sphlua::lua::print_summary(std::cout, record);
+    std::cout << result.summary_text();
     std::cout << "   summary     " << file.string() << '\n';
   }
   return status;
@@ -140,7 +133,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--threads", args.threads, "threads of the engine (default: OMP_NUM_THREADS, else all cores)")
       ->check(CLI::PositiveNumber);
-  sphlua::lua::add_sandbox_options(app, args.sandbox);
+  sphlua::add_sandbox_options(app, args.sandbox);
   app.add_option("--restart", args.restart, "continue from a checkpoint written by sim:checkpoint (same deck and parameters)");
   app.set_version_flag("--version", std::string("sphlua ") + sphlua::version());
   try {
@@ -149,7 +142,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);  // prints help, version or the error
     return code == 0 ? 0 : 2;
   }
-  sphlua::lua::apply_sandbox_options(app, args.sandbox);
+  sphlua::apply_sandbox_options(app, args.sandbox);
   try {
     return run(args);
   } catch (const std::exception& e) {

@@ -3,27 +3,31 @@
 // would be worse than none.
 #pragma once
 #include <CLI/CLI.hpp>
+#include <sphlua/deck.hpp>
 
-#include "deck.hpp"
+namespace sphlua {
 
-namespace sphlua::lua {
+struct SandboxArguments {
+  bool enabled = false;
+  SandboxLimits limits;
+};
 
-inline void add_sandbox_options(CLI::App& app, SandboxConfig& c) {
+inline void add_sandbox_options(CLI::App& app, SandboxArguments& c) {
   app.add_flag("--sandbox", c.enabled,
                "run an untrusted deck: no programs, no native modules, files only in the deck's folder "
                "(read) and the output directory, bounded Lua instructions and memory");
-  app.add_option("--sandbox-instructions", c.instructions,
+  app.add_option("--sandbox-instructions", c.limits.instructions,
                  "Lua instructions per callback and for the deck's top level (default 1e9; implies --sandbox)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--sandbox-memory", c.memory_mb, "MB of Lua memory for the deck (default 1024; implies --sandbox)")
+  app.add_option("--sandbox-memory", c.limits.memory_mb, "MB of Lua memory for the deck (default 1024; implies --sandbox)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--sandbox-particles", c.particles, "particles per body (default 1e7; implies --sandbox)")
+  app.add_option("--sandbox-particles", c.limits.particles, "particles per body (default 1e7; implies --sandbox)")
       ->check(CLI::PositiveNumber);
 }
 
-inline void apply_sandbox_options(const CLI::App& app, SandboxConfig& c) {
+inline void apply_sandbox_options(const CLI::App& app, SandboxArguments& c) {
   if (app.count("--sandbox-instructions") || app.count("--sandbox-memory") || app.count("--sandbox-particles"))
     c.enabled = true;
 }
 
-}  // namespace sphlua::lua
+}  // namespace sphlua

@@ -229,30 +229,6 @@ SceneSpec take_scene(SimState& sim) {
   return scene;
 }
 
-void push_stats(lua_State* L, const RunStats& s) {
-  lua_createtable(L, 0, 8);
-  lua_pushnumber(L, s.wall_time_s);
-  lua_setfield(L, -2, "wall_time_s");
-  lua_pushinteger(L, static_cast<lua_Integer>(s.steps));
-  lua_setfield(L, -2, "steps");
-  lua_pushinteger(L, static_cast<lua_Integer>(s.particles));
-  lua_setfield(L, -2, "particles");
-  lua_pushnumber(L, s.particle_steps_per_second);
-  lua_setfield(L, -2, "particle_steps_per_second");
-  lua_pushnumber(L, s.pair_interactions_per_second);
-  lua_setfield(L, -2, "pair_interactions_per_second");
-  lua_pushnumber(L, s.t_final);
-  lua_setfield(L, -2, "t_final");
-  lua_pushstring(L, s.stop_reason.c_str());
-  lua_setfield(L, -2, "stop_reason");
-  lua_createtable(L, 0, static_cast<int>(s.pass_time_s.size()));
-  for (const auto& [pass, seconds] : s.pass_time_s) {
-    lua_pushnumber(L, seconds);
-    lua_setfield(L, -2, pass.c_str());
-  }
-  lua_setfield(L, -2, "pass_time_s");
-}
-
 int sim_run(lua_State* L) {
   DeckContext& ctx = DeckContext::get(L);
   SimState& sim = self(L, "run");
@@ -286,6 +262,7 @@ int sim_run(lua_State* L) {
   }
 
   install_hooks(ctx, sim);
+  install_host_hooks(ctx, sim);
   setup_checkpoints(ctx, sim, L);
   ctx.record.run_attempted = true;
   ctx.record.stats.reset();
@@ -306,6 +283,7 @@ int sim_run(lua_State* L) {
     throw;
   }
   ctx.record.stats = stats;
+  sim.stats = stats;
   push_stats(L, stats);
   return 1;
 }
@@ -386,6 +364,30 @@ int body_tostring(lua_State* L) {
 }
 
 }  // namespace
+
+void push_stats(lua_State* L, const RunStats& s) {
+  lua_createtable(L, 0, 8);
+  lua_pushnumber(L, s.wall_time_s);
+  lua_setfield(L, -2, "wall_time_s");
+  lua_pushinteger(L, static_cast<lua_Integer>(s.steps));
+  lua_setfield(L, -2, "steps");
+  lua_pushinteger(L, static_cast<lua_Integer>(s.particles));
+  lua_setfield(L, -2, "particles");
+  lua_pushnumber(L, s.particle_steps_per_second);
+  lua_setfield(L, -2, "particle_steps_per_second");
+  lua_pushnumber(L, s.pair_interactions_per_second);
+  lua_setfield(L, -2, "pair_interactions_per_second");
+  lua_pushnumber(L, s.t_final);
+  lua_setfield(L, -2, "t_final");
+  lua_pushstring(L, s.stop_reason.c_str());
+  lua_setfield(L, -2, "stop_reason");
+  lua_createtable(L, 0, static_cast<int>(s.pass_time_s.size()));
+  for (const auto& [pass, seconds] : s.pass_time_s) {
+    lua_pushnumber(L, seconds);
+    lua_setfield(L, -2, pass.c_str());
+  }
+  lua_setfield(L, -2, "pass_time_s");
+}
 
 SimState& building_simulation(lua_State* L, const char* method, const char* too_late, const char* usage) {
   DeckContext& ctx = DeckContext::get(L);

@@ -4,6 +4,7 @@
 #pragma once
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,7 @@ struct SimState {
   // Deck option path (as SceneError::option names it) -> call site that set it.
   std::map<std::string, std::string> option_sites;
   std::unique_ptr<Simulation> engine;       // set by sim:run()
+  std::optional<RunStats> stats;            // of its run, once completed
   bool run_started = false;
   std::string hook_error;                   // a callback's Lua error, if one stopped the run
   int view_ref = -2;                        // LUA_NOREF (-2) until a hook needs the view

@@ -53,6 +53,11 @@ class Engine final : public Simulation, private StepView {
   Vec3 contact_force(int body) const override;
   double reduce(const std::string& field, Reduce op, const Selection& sel) const override;
   std::vector<double> values(const std::string& field, const Selection& sel) const override;
+  std::vector<std::string> quantities() const override {
+    std::vector<std::string> names;
+    for (const auto& entry : getters_) names.push_back(entry.first);
+    return names;
+  }
   long particle_count(int body) const override;
   long detached_particles(int body, double link) const override;
   std::vector<std::pair<long, long>> cut_contact_pairs() const override;

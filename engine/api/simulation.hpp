@@ -73,6 +73,8 @@ class StepView {
   virtual Vec3 contact_force(int body) const = 0;
   virtual double reduce(const std::string& field, Reduce op, const Selection& sel = {}) const = 0;
   virtual std::vector<double> values(const std::string& field, const Selection& sel = {}) const = 0;
+  // The names reduce() and values() accept in this scene ("x", "vx", "rho", "sigma_xx", ...).
+  virtual std::vector<std::string> quantities() const = 0;
   virtual long particle_count(int body = -1) const = 0;
   // Particles of `body` outside its largest cluster, clusters linking
   // particles closer than `link` lattice spacings: 0 while the body is in

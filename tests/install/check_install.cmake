@@ -25,7 +25,7 @@ endfunction()
 step("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX})
 
 # What is installed, and what is not: no internal header.
-foreach(f ${LIBDIR}/cmake/sphlua/sphluaConfig.cmake ${LIBDIR}/pkgconfig/sphlua.pc include/sphlua/sphlua.hpp
+foreach(f ${LIBDIR}/cmake/sphlua/sphluaConfig.cmake ${LIBDIR}/pkgconfig/sphlua.pc include/sphlua/deck.hpp
           include/sphlua/api/simulation.hpp include/sphlua/version.hpp bin/sphlua)
   if(NOT EXISTS ${PREFIX}/${f})
     message(FATAL_ERROR "install test: ${f} is not installed")
