@@ -3,7 +3,7 @@
 #   include/sphlua/...                                  the public headers, nothing else
 #   lib/cmake/sphlua/                                   find_package(sphlua): sphlua::engine, sphlua::lua
 #   lib/pkgconfig/sphlua.pc                             pkg-config --cflags --libs sphlua
-#   bin/sphlua
+#   bin/sphlua, lib/lua/5.4/sphlua.so
 #
 # The public surface is the engine's API (a scene as plain data, the
 # simulation and its step view, shapes and the lattice fill, the thread
@@ -97,6 +97,11 @@ install(TARGETS sphlua_engine sphlua_lua EXPORT sphluaTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS sphlua RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# lib/lua/5.4/: the directory of Lua's default cpath under /usr/local.
+if(TARGET sphlua_lua_module)
+  sphlua_relative_rpath(sphlua_lua_module ${CMAKE_INSTALL_LIBDIR}/lua/5.4)
+  install(TARGETS sphlua_lua_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lua/5.4)
+endif()
 foreach(header IN LISTS SPHLUA_PUBLIC_ENGINE_HEADERS)
   get_filename_component(dir ${header} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/engine/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sphlua/${dir})

@@ -16,6 +16,7 @@ add_library(sphlua_lua
   host_functions.cpp
   lua_values.cpp
   materials.cpp
+  module.cpp
   options.cpp
   params.cpp
   sandbox.cpp
@@ -24,7 +25,7 @@ add_library(sphlua_lua
   step_view.cpp
   suggest.cpp
   summary.cpp)
-# include/: the public headers (sphlua/deck.hpp), installed as they are.
+# include/: the public headers (sphlua/deck.hpp, sphlua/lua_state.hpp), installed as they are.
 target_include_directories(sphlua_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # PUBLIC: the tests link only sphlua_lua and use the engine API, Lua and json.
 target_link_libraries(sphlua_lua
@@ -35,3 +36,14 @@ target_link_libraries(sphlua_lua
 add_executable(sphlua main.cpp)
 target_link_libraries(sphlua PRIVATE sphlua_lua CLI11::CLI11)
 set_target_properties(sphlua PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# sphlua.so: require "sphlua" from a stock Lua interpreter. One Lua runs in
+# the process: lua5.4 exports its C API, and those symbols take precedence
+# over the ones of liblua5.4.so that libsphlua_lua brings (loaded, unused).
+# A static build has none: its libraries are not position-independent.
+if(BUILD_SHARED_LIBS)
+  add_library(sphlua_lua_module MODULE module_entry.cpp)
+  target_link_libraries(sphlua_lua_module PRIVATE sphlua_lua)
+  set_target_properties(sphlua_lua_module PROPERTIES OUTPUT_NAME sphlua PREFIX ""
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/lua/5.4)
+endif()

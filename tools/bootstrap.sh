@@ -3,7 +3,8 @@
 # only when one is missing (so a configured machine pays nothing).
 set -euo pipefail
 pkgs=(cmake g++ make pkg-config liblua5.4-dev libeigen3-dev libhdf5-dev catch2
-      nlohmann-json3-dev libfmt-dev libcli11-dev python3 python3-h5py python3-matplotlib hdf5-tools)
+      nlohmann-json3-dev libfmt-dev libcli11-dev python3 python3-h5py python3-matplotlib hdf5-tools
+      lua5.4)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

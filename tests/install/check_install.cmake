@@ -26,7 +26,7 @@ step("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX
 
 # What is installed, and what is not: no internal header.
 foreach(f ${LIBDIR}/cmake/sphlua/sphluaConfig.cmake ${LIBDIR}/pkgconfig/sphlua.pc include/sphlua/deck.hpp
-          include/sphlua/api/simulation.hpp include/sphlua/version.hpp bin/sphlua)
+          include/sphlua/api/simulation.hpp include/sphlua/version.hpp bin/sphlua ${LIBDIR}/lua/5.4/sphlua.so)
   if(NOT EXISTS ${PREFIX}/${f})
     message(FATAL_ERROR "install test: ${f} is not installed")
   endif()
@@ -60,3 +60,9 @@ step("every installed header alone, -Wall -Wextra -Werror" ${CMAKE_COMMAND} --bu
 set(ENV{PKG_CONFIG_PATH} ${PREFIX}/${LIBDIR}/pkgconfig)
 step("pkg-config --cflags --libs sphlua" pkg-config --cflags --libs sphlua)
 expect("pkg-config" "-lsphlua_engine")
+
+# Stock lua5.4: require "sphlua" from the prefix's module, a deck run as a plain Lua script.
+set(ENV{LUA_CPATH} "${PREFIX}/${LIBDIR}/lua/5.4/?.so;;")
+step("a deck as a plain script of lua5.4" ${LUA} -l sph=sphlua -e "sph.configure{ args = arg }"
+     decks/rods.lua n=40 v0=5)
+step("lua5.4: sph.run_deck" ${LUA} -e "local r = require('sphlua').run_deck('decks/rods.lua', { n = 40 }) print(r.metrics.ke_recovery, #r.series.ke.v)")
