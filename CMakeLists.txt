@@ -16,6 +16,7 @@ option(SPHLUA_WERROR "Treat warnings as errors" OFF)
 # The engine and the Lua layer are libraries a host links (cmake/package.cmake
 # installs them); OFF builds them static.
 option(BUILD_SHARED_LIBS "Build the sphlua libraries shared (OFF: static)" ON)
+option(SPHLUA_PYTHON "Build the Python module (import sphlua; needs pybind11)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -56,6 +57,9 @@ endif()
 add_subdirectory(engine)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lua/CMakeLists.txt)
   add_subdirectory(lua)
+endif()
+if(SPHLUA_PYTHON)
+  add_subdirectory(python)
 endif()
 include(cmake/package.cmake)
 

@@ -3,7 +3,7 @@
 #   include/sphlua/...                                  the public headers, nothing else
 #   lib/cmake/sphlua/                                   find_package(sphlua): sphlua::engine, sphlua::lua
 #   lib/pkgconfig/sphlua.pc                             pkg-config --cflags --libs sphlua
-#   bin/sphlua, lib/lua/5.4/sphlua.so
+#   bin/sphlua, lib/lua/5.4/sphlua.so, the Python module (python/CMakeLists.txt)
 #
 # The public surface is the engine's API (a scene as plain data, the
 # simulation and its step view, shapes and the lattice fill, the thread
@@ -101,6 +101,10 @@ install(TARGETS sphlua RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET sphlua_lua_module)
   sphlua_relative_rpath(sphlua_lua_module ${CMAKE_INSTALL_LIBDIR}/lua/5.4)
   install(TARGETS sphlua_lua_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lua/5.4)
+endif()
+if(TARGET sphlua_python)
+  sphlua_relative_rpath(sphlua_python ${SPHLUA_PYTHON_DIR})
+  install(TARGETS sphlua_python LIBRARY DESTINATION ${SPHLUA_PYTHON_DIR})
 endif()
 foreach(header IN LISTS SPHLUA_PUBLIC_ENGINE_HEADERS)
   get_filename_component(dir ${header} DIRECTORY)

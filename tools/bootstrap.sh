@@ -4,7 +4,7 @@
 set -euo pipefail
 pkgs=(cmake g++ make pkg-config liblua5.4-dev libeigen3-dev libhdf5-dev catch2
       nlohmann-json3-dev libfmt-dev libcli11-dev python3 python3-h5py python3-matplotlib hdf5-tools
-      lua5.4)
+      lua5.4 python3-dev python3-pybind11 python3-numpy)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -66,3 +66,9 @@ set(ENV{LUA_CPATH} "${PREFIX}/${LIBDIR}/lua/5.4/?.so;;")
 step("a deck as a plain script of lua5.4" ${LUA} -l sph=sphlua -e "sph.configure{ args = arg }"
      decks/rods.lua n=40 v0=5)
 step("lua5.4: sph.run_deck" ${LUA} -e "local r = require('sphlua').run_deck('decks/rods.lua', { n = 40 }) print(r.metrics.ke_recovery, #r.series.ke.v)")
+
+# Debian's python3: import sphlua from the prefix.
+set(ENV{PYTHONPATH} ${PREFIX}/${PYTHON_DIR})
+step("python3: import sphlua, sphlua.run" ${PYTHON} -c
+     "import sphlua, numpy\nr = sphlua.run('decks/rods.lua', params={'n': 40})\nassert isinstance(r['fields']['vx'], numpy.ndarray) and r['fields']['vx'].size == 80\nprint(r['metrics']['ke_recovery'], r['summary']['status'])")
+expect("python3" " ok")
