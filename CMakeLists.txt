@@ -62,6 +62,7 @@ if(SPHLUA_PYTHON)
   add_subdirectory(python)
 endif()
 include(cmake/package.cmake)
+add_subdirectory(examples)
 
 include(CTest)
 # A build with effects compiled out (SPHLUA_WITHOUT, engine/CMakeLists.txt)

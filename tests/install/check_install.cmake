@@ -56,19 +56,32 @@ step("configure the header check" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/instal
      -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_CXX_COMPILER=${CXX} -DSPHLUA_INCLUDE_DIR=${PREFIX}/include)
 step("every installed header alone, -Wall -Wextra -Werror" ${CMAKE_COMMAND} --build ${WORK_DIR}/headers -j2)
 
-# pkg-config: the flags a host builds with.
+# The C++ examples with find_package(sphlua) from the prefix.
+step("configure examples/ with find_package(sphlua)" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples -B ${WORK_DIR}/examples
+     -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_CXX_COMPILER=${CXX})
+step("build the examples" ${CMAKE_COMMAND} --build ${WORK_DIR}/examples -j2)
+step("examples: rods_sweep, 20 runs in process" ${WORK_DIR}/examples/rods_sweep decks/rods.lua n=40)
+expect("rods_sweep" "20 runs in process")
+step("examples: a scene in C++ without Lua" ${WORK_DIR}/examples/scene)
+expect("scene" "ke_recovery")
+
+# pkg-config: a host built from its flags alone.
 set(ENV{PKG_CONFIG_PATH} ${PREFIX}/${LIBDIR}/pkgconfig)
 step("pkg-config --cflags --libs sphlua" pkg-config --cflags --libs sphlua)
-expect("pkg-config" "-lsphlua_engine")
+string(STRIP "${step_output}" pc_flags)
+separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
+step("build the scene example with pkg-config's flags" ${CXX} -std=c++17 ${SOURCE_DIR}/examples/cpp/scene.cpp
+     ${pc_flags} -Wl,-rpath,${PREFIX}/${LIBDIR} -o ${WORK_DIR}/scene_pc)
+step("run it" ${WORK_DIR}/scene_pc)
 
-# Stock lua5.4: require "sphlua" from the prefix's module, a deck run as a plain Lua script.
+# Stock lua5.4: require "sphlua" from the prefix's module, and a deck run as a plain Lua script.
 set(ENV{LUA_CPATH} "${PREFIX}/${LIBDIR}/lua/5.4/?.so;;")
+step("examples: the Lua sweep in lua5.4" ${LUA} examples/lua/sweep.lua decks/rods.lua n=40)
+expect("lua sweep" "a typo is caught: decks/rods.lua:")
 step("a deck as a plain script of lua5.4" ${LUA} -l sph=sphlua -e "sph.configure{ args = arg }"
      decks/rods.lua n=40 v0=5)
-step("lua5.4: sph.run_deck" ${LUA} -e "local r = require('sphlua').run_deck('decks/rods.lua', { n = 40 }) print(r.metrics.ke_recovery, #r.series.ke.v)")
 
 # Debian's python3: import sphlua from the prefix.
 set(ENV{PYTHONPATH} ${PREFIX}/${PYTHON_DIR})
-step("python3: import sphlua, sphlua.run" ${PYTHON} -c
-     "import sphlua, numpy\nr = sphlua.run('decks/rods.lua', params={'n': 40})\nassert isinstance(r['fields']['vx'], numpy.ndarray) and r['fields']['vx'].size == 80\nprint(r['metrics']['ke_recovery'], r['summary']['status'])")
-expect("python3" " ok")
+step("examples: the Python sweep" ${PYTHON} examples/python/sweep.py decks/rods.lua n=40)
+expect("python sweep" "a typo is caught: decks/rods.lua:")
