@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   const auto wall0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
   std::printf("%8s  %12s  %6s\n", "alpha", "ke_recovery", "steps");
-  double previous = 2.0;
+  double previous = 2.0, engine = 0.0;
   int failures = 0;
   for (int k = 0; k < runs; ++k) {
     const double alpha = 0.1 * (k + 1);
@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
       const sphlua::DeckResult r = deck.run();
       const double recovery = r.metric("ke_recovery");
       std::printf("%8.2f  %12.6f  %6ld\n", alpha, recovery, r.stats->steps);
+      engine += r.stats->wall_time_s;
       // Physics, not just plumbing: a fraction of the energy, falling with alpha.
       if (!(recovery > 0 && recovery <= 1.0 && recovery < previous)) ++failures;
       previous = recovery;
@@ -54,7 +55,8 @@ int main(int argc, char** argv) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
-  std::printf("%d runs in process: wall %.3f s, cpu %.3f s\n", runs, wall, cpu);
+  std::printf("%d runs in process: wall %.3f s, cpu %.3f s, of which the engine's runs %.3f s\n", runs, wall, cpu,
+              engine);
   if (failures) std::fprintf(stderr, "rods_sweep: %d runs out of the expected trend\n", failures);
   return failures ? 1 : 0;
 }
