@@ -50,6 +50,17 @@ set_target_properties(sphlua_lua PROPERTIES EXPORT_NAME lua VERSION ${PROJECT_VE
 add_library(sphlua::engine ALIAS sphlua_engine)
 add_library(sphlua::lua ALIAS sphlua_lua)
 
+# The engine's parts: the library and the object libraries it is built from
+# (engine/CMakeLists.txt), whatever they are called. In a shared build they
+# are all position-independent.
+get_property(sphlua_engine_parts DIRECTORY ${PROJECT_SOURCE_DIR}/engine PROPERTY BUILDSYSTEM_TARGETS)
+foreach(part IN LISTS sphlua_engine_parts)
+  get_target_property(type ${part} TYPE)
+  if(BUILD_SHARED_LIBS AND type MATCHES "^(OBJECT|STATIC|SHARED)_LIBRARY$")
+    set_target_properties(${part} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
+endforeach()
+
 # Installed binaries find the libraries next to them (lib/ relative to bin/,
 # lib/lua/5.4/ and the Python directory): the prefix can be moved.
 function(sphlua_relative_rpath target from_dir)
@@ -78,7 +89,20 @@ function(sphlua_public_interface target)
         list(APPEND rewritten "${item}")
       elseif(prop STREQUAL "INTERFACE_LINK_LIBRARIES" AND NOT BUILD_SHARED_LIBS)
         string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" bare "${item}")
-        list(APPEND rewritten "$<BUILD_INTERFACE:${item}>" "$<INSTALL_INTERFACE:$<LINK_ONLY:${bare}>>")
+        set(deps ${bare})
+        if(TARGET ${bare})  # a usage target of the project (an interface library): what it links
+          get_target_property(type ${bare} TYPE)
+          get_target_property(imported ${bare} IMPORTED)
+          if(type STREQUAL "INTERFACE_LIBRARY" AND NOT imported)
+            get_target_property(deps ${bare} INTERFACE_LINK_LIBRARIES)
+          endif()
+        endif()
+        list(APPEND rewritten "$<BUILD_INTERFACE:${item}>")
+        foreach(dep IN LISTS deps)
+          if(dep)
+            list(APPEND rewritten "$<INSTALL_INTERFACE:$<LINK_ONLY:${dep}>>")
+          endif()
+        endforeach()
       else()
         list(APPEND rewritten "$<BUILD_INTERFACE:${item}>")
       endif()

@@ -10,6 +10,7 @@ add_library(sphlua_lua
   deck_host.cpp
   deck_runner.cpp
   environment.cpp
+  field_list.cpp
   geometry.cpp
   handles.cpp
   hooks.cpp

@@ -21,6 +21,7 @@
 #include <sphlua/deck.hpp>
 #include <sphlua/parallel/threads.hpp>
 
+#include "field_list.hpp"
 #include "sandbox_options.hpp"
 
 namespace {
@@ -136,6 +137,13 @@ int main(int argc, char** argv) {
   sphlua::add_sandbox_options(app, args.sandbox);
   app.add_option("--restart", args.restart, "continue from a checkpoint written by sim:checkpoint (same deck and parameters)");
   app.set_version_flag("--version", std::string("sphlua ") + sphlua::version());
+  app.add_flag_callback(
+      "--list-fields",
+      [] {
+        sphlua::lua::print_field_list(std::cout);
+        throw CLI::Success();
+      },
+      "print every per-particle field and derived quantity (name, units, meaning, the effect that allocates it) and exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
