@@ -52,12 +52,24 @@ add_library(sphlua::lua ALIAS sphlua_lua)
 
 # The engine's parts: the library and the object libraries it is built from
 # (engine/CMakeLists.txt), whatever they are called. In a shared build they
-# are all position-independent.
+# are all position-independent, and compiled so that a shared engine runs as
+# fast as a static one (tools/bench --vs-exe; figures in docs/embedding.md):
+# the pair loops keep per-thread scratch buffers (thread_local,
+# parallel/pair_loop.hpp), and in a shared object the default TLS model calls
+# __tls_get_addr at every access, inside the loops (3-D bar, 1e4 particles:
+# +16 % executed instructions); initial-exec makes each access a load. It
+# needs static TLS room when the library is dlopen'ed (the Lua and Python
+# modules), which glibc reserves for tens of bytes like these.
+# -fno-semantic-interposition: calls within the library bind directly, as in
+# an executable (nothing interposes the engine's functions).
 get_property(sphlua_engine_parts DIRECTORY ${PROJECT_SOURCE_DIR}/engine PROPERTY BUILDSYSTEM_TARGETS)
 foreach(part IN LISTS sphlua_engine_parts)
   get_target_property(type ${part} TYPE)
   if(BUILD_SHARED_LIBS AND type MATCHES "^(OBJECT|STATIC|SHARED)_LIBRARY$")
     set_target_properties(${part} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+      target_compile_options(${part} PRIVATE -ftls-model=initial-exec -fno-semantic-interposition)
+    endif()
   endif()
 endforeach()
 
