@@ -25,6 +25,7 @@ set(SPHLUA_PUBLIC_ENGINE_HEADERS
   api/scene.hpp
   api/simulation.hpp
   geometry/shape.hpp
+  models/parameters.hpp
   parallel/threads.hpp)
 
 set(SPHLUA_PUBLIC_INCLUDE ${CMAKE_BINARY_DIR}/include)

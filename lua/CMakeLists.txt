@@ -3,6 +3,8 @@
 add_library(sphlua_lua
   api.cpp
   bodies.cpp
+  body_lattice.cpp
+  body_state.cpp
   checkpoint_binding.cpp
   boundary.cpp
   context.cpp
@@ -15,13 +17,17 @@ add_library(sphlua_lua
   handles.cpp
   hooks.cpp
   host_functions.cpp
+  interrupt.cpp
   lua_values.cpp
   materials.cpp
+  model_list.cpp
+  model_params.cpp
   module.cpp
   options.cpp
   params.cpp
   sandbox.cpp
   planes.cpp
+  resources.cpp
   simulation_binding.cpp
   step_view.cpp
   suggest.cpp

@@ -12,6 +12,7 @@
 #include <sphlua/deck.hpp>
 
 #include "api/simulation.hpp"
+#include "errors.hpp"
 
 namespace sphlua::lua {
 
@@ -33,6 +34,11 @@ struct DeckConfig {
   SandboxConfig sandbox;
   std::string source;  // the deck's text if given here (fuzzer); else read from `path`
   std::string restart;                                      // checkpoint to continue the deck's first run from
+  // Bounds of an ordinary run (resources.hpp): the deck's bodies are
+  // estimated before they are filled and refused above them. 0: not given
+  // (the memory bound then defaults to a share of the machine's memory).
+  double max_particles = 0;                                 // --max-particles
+  double max_memory_mb = 0;                                 // --max-memory
   // What a host adds (Deck::function, Deck::on_step): sph.host.<name>, and
   // hooks installed on every simulation after the deck's own.
   std::vector<std::pair<std::string, HostFunction>> functions;

@@ -2,6 +2,7 @@
 // DeckConfig, a DeckRunner runs it in a Lua state of its own, and the record
 // and the engines of its simulations become the DeckResult.
 #include <charconv>
+#include <exception>
 #include <filesystem>
 #include <sstream>
 #include <system_error>
@@ -43,6 +44,7 @@ template <class E>
     case DeckErrorKind::Run: raise(DeckRunError(message), std::move(partial));
     case DeckErrorKind::Sandbox: raise(DeckSandboxError(message), std::move(partial));
     case DeckErrorKind::Output: raise(DeckOutputError(message), std::move(partial));
+    case DeckErrorKind::Interrupted: raise(DeckInterruptedError(message), std::move(partial));
   }
   raise(DeckError(kind, message), std::move(partial));
 }
@@ -67,6 +69,7 @@ class ThreadCount {
 DeckResult collect(lua::DeckRunner& runner, const std::ostringstream& printed) {
   DeckResult result;
   static_cast<DeckRecord&>(result) = runner.record();
+  result.running = false;  // however it ended, the deck is no longer running
   result.simulations = runner.take_simulations();
   result.printed = printed.str();
   return result;
@@ -100,7 +103,10 @@ const SimulationResult& DeckResult::simulation(const std::string& name) const {
                           listed(names) + ")");
 }
 
-std::string DeckResult::summary_json() const { return lua::summary_json(*this).dump(2); }
+std::string DeckResult::summary_json() const {
+  // replace: a message may carry invalid UTF-8 (as write_summary does)
+  return lua::summary_json(*this).dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+}
 
 std::string DeckResult::summary_text() const {
   std::ostringstream out;
@@ -174,6 +180,8 @@ DeckResult Deck::run() const {
   cfg.progress = progress_;
   cfg.steps = steps_;
   cfg.restart = restart_;
+  cfg.max_particles = max_particles_;
+  cfg.max_memory_mb = max_memory_mb_;
   cfg.functions = functions_;
   cfg.hooks = hooks_;
   if (sandbox_) {
@@ -196,6 +204,12 @@ DeckResult Deck::run() const {
   } catch (const DeckError& e) {
     if (const std::exception_ptr host = runner.host_exception()) std::rethrow_exception(host);
     throw_typed(e.kind(), e.what(), std::make_shared<const DeckResult>(collect(runner, printed)));
+  } catch (const std::exception& e) {
+    if (const std::exception_ptr host = runner.host_exception()) std::rethrow_exception(host);
+    const std::string message = std::string("sphlua: internal error: ") + e.what();
+    auto partial = std::make_shared<DeckResult>(collect(runner, printed));
+    partial->internal_error = message;
+    std::throw_with_nested(DeckInternalError(message, std::move(partial)));
   }
   return collect(runner, printed);
 }

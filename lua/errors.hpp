@@ -14,8 +14,13 @@ namespace sphlua::lua {
 using ErrorKind = sphlua::DeckErrorKind;
 using sphlua::DeckError;
 
-// Exit codes of the sphlua executable, one per kind (documented in main.cpp).
+// Exit codes of the sphlua executable, one per kind (documented in main.cpp
+// and docs/running.md).
 int exit_code(ErrorKind kind);
+
+// The summary's "status" of a deck that failed this way: "usage",
+// "lua_error", "numerical", "sandbox", "output", "interrupted".
+const char* status_name(ErrorKind kind);
 
 // Thrown inside a binding function for a bad option or argument. The message
 // lacks the location and the function name: the Lua boundary (boundary.hpp)

@@ -151,13 +151,13 @@ py::dict result_dict(const sphlua::DeckResult& r, const py::object& fields) {
 }
 
 py::dict run(const std::string& deck_path, const py::dict& params, const py::object& out, long steps, int threads,
-             bool sandbox, bool dry_run, const py::object& fields, const py::dict& functions,
+             bool sandbox, bool dry_run, double max_particles, double max_memory, const py::object& fields, const py::dict& functions,
              const py::object& on_step, long every, const py::object& source) {
   sphlua::Deck deck = source.is_none() ? sphlua::Deck(deck_path)
                                        : sphlua::Deck::from_source(source.cast<std::string>(), deck_path);
   for (const auto& [name, value] : params) set_param(deck, py::str(name), value);
   if (!out.is_none()) deck.output(out.cast<std::string>());
-  deck.steps(steps).threads(threads).dry_run(dry_run);
+  deck.steps(steps).threads(threads).dry_run(dry_run).max_particles(max_particles).max_memory(max_memory);
   if (sandbox) deck.sandbox();
   for (const auto& [name, f] : functions) deck.function(py::str(name), host_function(f.cast<py::function>()));
   if (!on_step.is_none()) {
@@ -195,6 +195,7 @@ PYBIND11_MODULE(sphlua, m) {
   static py::exception<sphlua::DeckRunError> run_error(m, "DeckRunError", deck_error.ptr());
   static py::exception<sphlua::DeckSandboxError> sandbox(m, "DeckSandboxError", deck_error.ptr());
   static py::exception<sphlua::DeckOutputError> output(m, "DeckOutputError", deck_error.ptr());
+  static py::exception<sphlua::DeckInterruptedError> interrupted(m, "DeckInterruptedError", deck_error.ptr());
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -208,6 +209,7 @@ PYBIND11_MODULE(sphlua, m) {
         case sphlua::DeckErrorKind::Run: type = run_error; break;
         case sphlua::DeckErrorKind::Sandbox: type = sandbox; break;
         case sphlua::DeckErrorKind::Output: type = output; break;
+        case sphlua::DeckErrorKind::Interrupted: type = interrupted; break;
       }
       py::object error = type(e.what());
       error.attr("exit_code") = e.exit_code();
@@ -234,6 +236,7 @@ PYBIND11_MODULE(sphlua, m) {
 
   m.def("run", &run, py::arg("deck"), py::kw_only(), py::arg("params") = py::dict(), py::arg("out") = py::none(),
         py::arg("steps") = 0, py::arg("threads") = 0, py::arg("sandbox") = false, py::arg("dry_run") = false,
+        py::arg("max_particles") = 0.0, py::arg("max_memory") = 0.0,
         py::arg("fields") = true, py::arg("functions") = py::dict(), py::arg("on_step") = py::none(),
         py::arg("every") = 1, py::arg("source") = py::none(),
         R"(Runs a deck in process and returns a dict: deck, parameters, metrics, summary (summary.json as a dict),
@@ -242,7 +245,8 @@ last simulation, and simulations (each with name, stats, series, fields).
 
 params: {name: value} overrides of the deck's sph.params. out: the output directory (default: no files).
 steps: stop each run after this many steps. threads: engine threads of this call. sandbox: run it in the
-sandbox. fields: True (all), False, or a list of names. functions: {name: callable}, called by the deck as
+sandbox. max_particles, max_memory (MB): the bounds the deck's bodies are estimated against before they
+are filled (0: not given; without either, half of the machine's memory). fields: True (all), False, or a list of names. functions: {name: callable}, called by the deck as
 sph.host.name(...). on_step: a callable(view) at the end of every `every`-th step. source: the deck's text
 (then `deck` is its name in messages). Raises sphlua.DeckError (DeckOptionError, DeckRunError, ...) with
 the message the sphlua executable prints.)");

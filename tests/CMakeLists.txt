@@ -20,11 +20,17 @@ endif()
 # Deck-level regression tests (run the executable on decks).
 include(${CMAKE_CURRENT_SOURCE_DIR}/regression/decks.cmake OPTIONAL)
 
+# Exact solutions of tools/exact/ and the snapshot measurement.
+include(${CMAKE_CURRENT_SOURCE_DIR}/regression/exact.cmake)
+
 # The accuracy-against-cost study, --quick (tools/study.py).
 include(${CMAKE_CURRENT_SOURCE_DIR}/regression/study.cmake)
 
 # The installed package and the examples against it (tests/install/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/install/install.cmake)
+
+# The documentation and tools/plot (tests/docs/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/docs/docs.cmake)
 
 # ctest runs tests side by side (-j2): one engine thread each, so that they do
 # not oversubscribe the cores (OpenMP threads spin at barriers). The tests of
@@ -38,8 +44,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/faults/faults.cmake)
 
 # The docs that are generated from the code agree with it.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
-add_test(NAME "docs: docs/fields.md is the output of sphlua --list-fields"
-  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/fields_doc --exe $<TARGET_FILE:sphlua> --check)
+add_test(NAME "docs: fields.md, models.md and the fuzz dictionary are what sphlua --list-fields and --list-models print"
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/reference_docs --exe $<TARGET_FILE:sphlua> --check)
 
 # Tiers (ctest -L): "fast", the unit and Lua-layer tests (catch_discover_tests
 # above; about a minute with -j2), to run while working; "deck", whole decks
@@ -54,3 +60,6 @@ set_tests_properties(
   "deck: plate (coarse, gradient correction), correction off"
   "deck: plate (coarse, gradient correction), correction conservative"
   PROPERTIES LABELS slow)
+
+# Decks and command lines meant to break sphlua (tests/hostile/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile.cmake)

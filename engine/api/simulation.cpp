@@ -6,7 +6,8 @@
 #include <limits>
 
 #include "api/engine.hpp"
-#include "materials/eos.hpp"
+#include "models/registry.hpp"
+#include "geometry/coincident.hpp"
 #include "pipeline/compiled_effects.hpp"
 
 namespace sphlua {
@@ -33,57 +34,48 @@ void require(bool ok, const std::string& option, const std::string& what) {
   if (!ok) throw SceneError(option, what);
 }
 
-void validate_material(const MaterialSpec& m) {
+// The models by name (models/registry.hpp) and their parameters against
+// their declarations: the one check of a model's ranges (the Lua layer runs
+// it when the deck declares the material, to name the deck line).
+void validate_material(MaterialSpec& m) {
   const std::string who = "material '" + m.name + "': ";
   require(std::isfinite(m.rho0) && m.rho0 > 0, "rho0", who + "rho0 must be > 0");
-  if (m.eos.kind == EosKind::Linear) {
-    require(std::isfinite(m.eos.K) && m.eos.K > 0, "eos.K", who + "the linear EOS needs K > 0");
-  } else if (m.eos.kind == EosKind::Tait) {
-    require(std::isfinite(m.eos.c0) && m.eos.c0 > 0, "eos.c0", who + "Tait needs c0 > 0");
-    require(std::isfinite(m.eos.gamma) && m.eos.gamma >= 1, "eos.gamma", who + "Tait needs gamma >= 1");
-  } else if (m.eos.kind == EosKind::IdealGas) {
-    require(std::isfinite(m.eos.gamma) && m.eos.gamma > 1, "eos.gamma", who + "an ideal gas needs gamma > 1");
-    require(m.strength.kind == StrengthKind::None, "strength", who + "an ideal gas has no strength");
-  } else {
-    require(std::isfinite(m.eos.C) && m.eos.C > 0, "eos.C", who + "Mie-Grueneisen needs C > 0");
-    require(std::isfinite(m.eos.S) && m.eos.S >= 0, "eos.S", who + "Mie-Grueneisen needs S >= 0");
-    require(std::isfinite(m.eos.Gamma) && m.eos.Gamma >= 0, "eos.Gamma", who + "Mie-Grueneisen needs Gamma >= 0");
+  const EosModel* eos = find_eos(m.eos.kind);
+  require(eos != nullptr, "eos.kind", who + "unknown EOS kind '" + m.eos.kind + "' (known: " + eos_kinds() + ")");
+  const StrengthModel* st = find_strength(m.strength.kind);
+  require(st != nullptr, "strength.kind",
+          who + "unknown strength kind '" + m.strength.kind + "' (known: " + strength_kinds() + ")");
+  try {
+    check_params(eos->params, m.eos.params, "material '" + m.name + "', " + eos->title + " EOS");
+  } catch (const ParamError& e) {
+    throw SceneError("eos." + e.key, e.what());
   }
-  if (m.strength.kind != StrengthKind::None)
-    require(std::isfinite(m.strength.mu) && m.strength.mu > 0, "strength.mu", who + "strength needs mu > 0");
-  if (m.strength.kind == StrengthKind::VonMises) {
-    require(std::isfinite(m.strength.yield) && m.strength.yield > 0, "strength.yield",
-            who + "von Mises needs yield > 0");
-    require(std::isfinite(m.strength.hardening) && m.strength.hardening >= 0, "strength.hardening",
-            who + "the hardening modulus must be >= 0");
+  try {
+    check_params(st->params, m.strength.params, "material '" + m.name + "', " + st->title + " strength");
+  } catch (const ParamError& e) {
+    throw SceneError("strength." + e.key, e.what());
   }
+  if (st->check) {
+    std::string key;
+    const std::string why = st->check(m.strength.params, &key);
+    require(why.empty(), "strength." + key, who + st->title + " strength: " + why);
+  }
+  require(eos->takes_strength || !m.strength.any(), "strength",
+          who + "a material with the " + eos->title + " EOS has no strength");
   // Parameters each in range can still give no usable sound speed (C^2 or
   // K / rho0 overflowing): the time step and the AV would be inf or NaN.
-  const char* eos_option = m.eos.kind == EosKind::Linear         ? "eos.K"
-                           : m.eos.kind == EosKind::MieGruneisen ? "eos.C"
-                           : m.eos.kind == EosKind::Tait         ? "eos.c0"
-                                                                 : "eos.gamma";
-  const double c2 = std::visit([&](const auto& eos) { return double(eos(m.rho0, 0.0).dpdrho); }, make_eos(m));
+  const std::string eos_option = "eos." + std::string(eos->params.empty() ? "kind" : eos->params.front().key);
+  const double c2 = eos->value(m.eos.params, m.rho0, m.rho0, 0.0).dpdrho;
   char c2_text[64];
   std::snprintf(c2_text, sizeof c2_text, std::isfinite(c2) ? "c^2 = %g" : "c^2 is not a finite number", c2);
   require(std::isfinite(c2) && c2 > 0, eos_option,
           who + "the EOS gives no finite, positive sound speed at rho0 (" + c2_text + ")");
-  if (m.strength.kind != StrengthKind::None)
-    require(std::isfinite(c2 + 4.0 / 3.0 * m.strength.mu / m.rho0), "strength.mu",
+  if (m.strength.any())
+    require(std::isfinite(c2 + 4.0 / 3.0 * m.strength.params.number("mu") / m.rho0), "strength.mu",
             who + "the shear modulus gives no finite sound speed at rho0");
-  if (m.strength.kind == StrengthKind::JohnsonCook) {
-    const auto& j = m.strength.jc;
-    require(std::isfinite(j.A + j.B + j.n + j.C + j.epsdot0), "strength.A",
-            who + "Johnson-Cook parameters must be finite");
-    require(j.A > 0, "strength.A", who + "Johnson-Cook needs A > 0");
-    require(j.B >= 0 && j.n > 0, "strength.B", who + "Johnson-Cook needs B >= 0 and n > 0");
-    require(j.C >= 0 && j.epsdot0 > 0, "strength.C", who + "Johnson-Cook needs C >= 0 and epsdot0 > 0");
-    require(j.cv >= 0 && (j.cv == 0 || (j.T_melt > j.T_room && j.m > 0)), "strength.T_melt",
-            who + "Johnson-Cook thermal softening needs cv > 0, T_melt > T_room and m > 0 (or cv = 0: none)");
-  }
 }
 
-void validate(const SceneSpec& s) {
+void validate(SceneSpec& s) {
   require(s.dim >= 1 && s.dim <= 3, "dim", "dim must be 1, 2 or 3");
   require(std::isfinite(s.hdx) && s.hdx > 0, "hdx", "hdx must be > 0");
   require(std::isfinite(s.cfl) && s.cfl > 0 && s.cfl <= 1, "cfl", "cfl must be in (0, 1]");
@@ -112,7 +104,7 @@ void validate(const SceneSpec& s) {
       require(pl.normal[d] == 0, "normal", "plane '" + pl.name + "': the normal has a component beyond dim");
   }
   require(!s.materials.empty(), "material", "the scene has no material");
-  for (const auto& m : s.materials) validate_material(m);
+  for (auto& m : s.materials) validate_material(m);
   require(!s.bodies.empty(), "body", "the scene has no body");
   for (const auto& b : s.bodies) {
     const std::string who = "body '" + b.name + "': ";
@@ -121,6 +113,26 @@ void validate(const SceneSpec& s) {
     require(std::isfinite(b.dx) && b.dx > 0, "dx", who + "dx must be > 0");
     require(!b.x.empty(), "shape", who + "the shape holds no particle at this dx");
     require(b.v.size() == b.x.size(), "velocity", who + "one velocity per particle");
+    // A speed whose square overflows leaves the time step no finite limit
+    // (dt = h / |v| = 0): refused here, naming the body, not diagnosed at
+    // step 0 as a time step that nothing limits.
+    for (std::size_t i = 0; i < b.v.size(); ++i) {
+      double v2 = 0;
+      for (int d = 0; d < 3; ++d) v2 += b.v[i][d] * b.v[i][d];
+      if (!std::isfinite(v2)) {
+        char text[160];
+        std::snprintf(text, sizeof text, "(%g, %g, %g)", b.v[i][0], b.v[i][1], b.v[i][2]);
+        require(false, "velocity",
+                who + "the initial velocity of particle " + std::to_string(i) + ", " + text +
+                    " m/s, is not physical: its square is not a finite number (speeds must stay far below 1e154 m/s)");
+      }
+    }
+    require(std::isfinite(b.site_volume) && b.site_volume >= 0, "lattice", who + "the site volume must be >= 0 (0: dx^dim)");
+    require(std::isfinite(b.h_spacing) && b.h_spacing >= 0, "lattice", who + "the h spacing must be >= 0 (0: dx)");
+    require(b.rho.empty() || b.rho.size() == b.x.size(), "rho", who + "one initial density per particle (or none)");
+    require(b.e.empty() || b.e.size() == b.x.size(), "e", who + "one initial internal energy per particle (or none)");
+    for (double r : b.rho) require(std::isfinite(r) && r > 0, "rho", who + "the initial density must be > 0");
+    for (double e : b.e) require(std::isfinite(e) && e >= 0, "e", who + "the initial internal energy must be >= 0");
     // A particle on (or behind) a mirror plane coincides with its own ghost
     // image: W(0) in its density from the first step, and a wall row that
     // the plane holds within microns of itself (measured: the effects bench
@@ -141,12 +153,16 @@ void validate(const SceneSpec& s) {
       }
       char where[96];
       std::snprintf(where, sizeof where, "the nearest %s %.3g m", nearest < 0 ? "behind it by" : "at", std::abs(nearest));
+      const std::string fix =
+          b.rotated_lattice
+              ? "A rotated or close-packed lattice puts sites at any distance from a face: start the shape a quarter "
+                "spacing (or more) off the plane"
+              : "Lattice sites are origin + (k + 1/2) dx: for a face on the plane leave origin unset (the shape's "
+                "lower bound), or move it by half a spacing";
       require(close == 0, "origin",
               who + std::to_string(close) + " particle(s) start within a quarter spacing of plane '" + pl.name +
-                  "' or behind it (" + where +
-                  "): a particle on a mirror plane coincides with its own ghost image. Lattice sites are origin + "
-                  "(k + 1/2) dx: for a face on the plane leave origin unset (the shape's lower bound), or move it by "
-                  "half a spacing");
+                  "' or behind it (" + where + "): a particle on a mirror plane coincides with its own ghost image. " +
+                  fix);
     }
     if (s.guards.domain_given)
       for (std::size_t i = 0; i < b.x.size(); ++i)
@@ -155,7 +171,35 @@ void validate(const SceneSpec& s) {
                   who + "particle " + std::to_string(i) + " starts outside the domain (component " + std::to_string(d + 1) +
                       " = " + std::to_string(b.x[i][d]) + ")");
   }
+  for (auto& pass : s.passes) {
+    const PassModel* m = find_pass(pass.name);
+    require(m != nullptr, pass.name, "no optional pass is registered as '" + pass.name + "'");
+    try {
+      check_params(m->params, pass.params, "pass '" + pass.name + "'");
+    } catch (const ParamError& e) {
+      throw SceneError(pass.name + "." + e.key, e.what());
+    }
+    if (m->check) {
+      const std::string why = m->check(pass.params, s);
+      require(why.empty(), pass.name, "pass '" + pass.name + "': " + why);
+    }
+  }
+  if (const auto c = find_coincident(s.bodies, s.dim)) {
+    const auto& a = s.bodies[c->body_a];
+    const auto& b = s.bodies[c->body_b];
+    char at[128];
+    int len = std::snprintf(at, sizeof at, "(%g", c->where[0]);
+    for (int d = 1; d < s.dim && len > 0 && len < static_cast<int>(sizeof at); ++d)
+      len += std::snprintf(at + len, sizeof at - static_cast<std::size_t>(len), ", %g", c->where[d]);
+    if (len > 0 && len < static_cast<int>(sizeof at)) std::snprintf(at + len, sizeof at - static_cast<std::size_t>(len), ")");
+    require(false, "shape",
+            "body '" + b.name + "': " + std::to_string(c->count) + " particle(s) coincide with particles of body '" + a.name +
+                "', closer than 1 % of the smaller spacing (the first: particle " + std::to_string(c->particle_b) +
+                " at x = " + at +
+                "): the two bodies overlap. Move one of them, or make them one body (sph.union) if they are one piece");
+  }
   require(std::isfinite(s.guards.max_speed) && s.guards.max_speed >= 0, "max_speed", "max_speed must be > 0");
+  require(s.guards.max_projected_steps > 0, "max_projected_steps", "max_projected_steps must be > 0");
   require(s.guards.dt_collapse > 0 && s.guards.dt_collapse < 1, "dt_collapse", "dt_collapse must be in (0, 1)");
 }
 

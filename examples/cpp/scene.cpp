@@ -16,8 +16,7 @@ int main() {
   sphlua::MaterialSpec al;
   al.name = "aluminium";
   al.rho0 = rho0;
-  al.eos.kind = sphlua::EosKind::Linear;
-  al.eos.K = E;
+  al.eos = sphlua::EosSpec::of("linear", {{"K", E}});  // sphlua --list-models: the models and their parameters
   scene.materials.push_back(al);
 
   const double dx = L / 100;

@@ -10,7 +10,7 @@
 //   bit 1: fix up the header's size and checksum first, so that mutations
 //          reach the record parser instead of dying at the checksum
 //
-// Build and run (README "Fuzzing the restart reader"):
+// Build and run (docs/testing.md, "Fuzzing the restart reader"):
 //   cmake -S . -B build-fuzz -DSPHLUA_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang
 //   cmake --build build-fuzz -j2 --target fuzz_restart
 //   SPHLUA_FUZZ_SEEDS=/tmp/seeds ./build-fuzz/fuzz_restart -runs=1   # writes real checkpoints as seeds
@@ -47,10 +47,8 @@ SceneSpec scene(bool output) {
   MaterialSpec m;
   m.name = "steel";
   m.rho0 = 7850;
-  m.eos.K = 160e9;
-  m.strength.kind = StrengthKind::VonMises;
-  m.strength.mu = 80e9;
-  m.strength.yield = 0.3e9;
+  m.eos.params.numbers["K"] = 160e9;
+  m.strength = StrengthSpec::of("von-mises", {{"mu", 80e9}, {"yield", 0.3e9}});
   s.materials.push_back(m);
   for (int k = 0; k < 2; ++k) {
     BodySpec b;

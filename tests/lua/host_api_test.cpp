@@ -158,7 +158,29 @@ TEST_CASE("deck errors are typed and carry the messages the executable prints", 
     REQUIRE(e.partial());
     CHECK(e.partial()->metrics.at("done") == 1.0);
     CHECK(e.partial()->stats.has_value());
+    // How it failed, as the executable's summary says it.
+    REQUIRE(e.partial()->failure);
+    CHECK(*e.partial()->failure == sphlua::DeckErrorKind::Script);
+    CHECK_FALSE(e.partial()->running);
+    CHECK_THAT(e.partial()->summary_json(), Contains("\"status\": \"lua_error\""));
   }
+  CHECK(sphlua::DeckInterruptedError("stopped").exit_code() == 6);
+}
+
+TEST_CASE("the host's bounds refuse a deck's bodies before they are filled, as --max-particles and --max-memory do", "[host]") {
+  // The rods deck at n = 40: 80 particles in two bodies.
+  try {
+    coarse_rods(10.0).max_particles(60).run();
+    FAIL("the second rod should have been refused");
+  } catch (const sphlua::DeckOptionError& e) {
+    CHECK_THAT(e.what(), Contains("body 'right'") && Contains("80 with the deck's other bodies") &&
+                             Contains("above the bound of 60 particles"));
+    REQUIRE(e.partial());
+    CHECK_FALSE(e.partial()->run_attempted);
+  }
+  CHECK_THROWS_WITH(coarse_rods(10.0).max_memory(1e-3).run(), Contains("above the memory bound of"));
+  const sphlua::DeckResult r = coarse_rods(10.0).max_particles(80).max_memory(100).run();
+  CHECK(r.stats->particles == 80);
 }
 
 TEST_CASE("runs share nothing: again, one after another, and on two threads at once, equal to the serial runs", "[host]") {
@@ -191,8 +213,7 @@ TEST_CASE("a scene built and run in C++ alone: the engine's API without Lua", "[
   sphlua::MaterialSpec al;
   al.name = "al";
   al.rho0 = 2700;
-  al.eos.kind = sphlua::EosKind::Linear;
-  al.eos.K = 70e9;
+  al.eos = sphlua::EosSpec::of("linear", {{"K", 70e9}});
   scene.materials.push_back(al);
   const double dx = 0.1 / 40;
   for (int side = 0; side < 2; ++side) {

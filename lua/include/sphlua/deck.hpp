@@ -30,6 +30,7 @@ enum class DeckErrorKind {
   Run,      // the engine failed numerically: a stability guard stopped it (exit 3)
   Sandbox,  // the sandbox refused a call or a bound was exceeded (exit 4)
   Output,   // the run's output could not be written (exit 5)
+  Interrupted,  // SIGINT or SIGTERM stopped the deck (exit 6); only the executable installs the handlers
 };
 
 struct DeckResult;
@@ -52,6 +53,20 @@ class DeckError : public std::runtime_error {
   std::shared_ptr<const DeckResult> partial_;
 };
 
+// A failure of sphlua itself while a deck ran (std::bad_alloc, a bug), not
+// of the deck: what() is "sphlua: internal error: " and the cause, which
+// std::rethrow_if_nested(error) rethrows; partial() as for DeckError (its
+// internal_error set: the summary's status "internal_error").
+class DeckInternalError : public std::runtime_error {
+ public:
+  explicit DeckInternalError(const std::string& message, std::shared_ptr<const DeckResult> partial = {})
+      : std::runtime_error(message), partial_(std::move(partial)) {}
+  const DeckResult* partial() const noexcept { return partial_.get(); }
+
+ private:
+  std::shared_ptr<const DeckResult> partial_;
+};
+
 // One type per kind, for hosts that catch what they handle.
 template <DeckErrorKind K>
 struct DeckErrorOf : DeckError {
@@ -64,6 +79,7 @@ using DeckScriptError = DeckErrorOf<DeckErrorKind::Script>;
 using DeckRunError = DeckErrorOf<DeckErrorKind::Run>;
 using DeckSandboxError = DeckErrorOf<DeckErrorKind::Sandbox>;
 using DeckOutputError = DeckErrorOf<DeckErrorKind::Output>;
+using DeckInterruptedError = DeckErrorOf<DeckErrorKind::Interrupted>;
 
 // A parameter's value keeps the type of its default in sph.params (an integer stays an integer).
 using ParamValue = std::variant<bool, long long, double, std::string>;
@@ -89,9 +105,13 @@ struct DeckRecord {
   std::map<std::string, ParamValue> parameters;  // after the overrides
   std::map<std::string, double> metrics;         // sim:report(name, value)
   bool run_attempted = false;                    // a sim:run() reached the engine
-  std::optional<RunStats> stats;                 // of the last completed run
+  bool running = false;                          // a run is in progress (the summary says "running"); false once run() returns
+  std::optional<RunStats> stats;                 // of the last run: complete, or where it stopped
+  long failed_step = -1;                         // >= 0: the step at which the last run failed
   std::string run_error;                         // why the last attempted run failed
   std::string deck_error;                        // why the deck failed (possibly after its run)
+  std::optional<DeckErrorKind> failure;          // how the deck failed, if it did (the summary's "status")
+  std::string internal_error;                    // a failure of sphlua itself (status "internal_error")
   bool sandboxed = false;                        // the deck ran in the sandbox
 };
 
@@ -172,6 +192,13 @@ class Deck {
   Deck& sandbox(SandboxLimits limits = {}) { sandbox_ = limits; return *this; }
   // Continue the deck's first run from a checkpoint (same deck, parameters and output directory).
   Deck& restart(std::string checkpoint) { restart_ = std::move(checkpoint); return *this; }
+  // Bounds checked before each body is filled, from its estimated particle
+  // count and the engine's memory for it, summed over the deck's bodies (the
+  // executable's --max-particles, --max-memory): a body above one is refused
+  // with a DeckOptionError naming the estimate. 0 (the default): not given;
+  // without either, the memory bound is half of the machine's memory.
+  Deck& max_particles(double n) { max_particles_ = n; return *this; }
+  Deck& max_memory(double megabytes) { max_memory_mb_ = megabytes; return *this; }
 
   // sph.host.<name>(...) in the deck.
   Deck& function(const std::string& name, HostFunction f);
@@ -180,8 +207,8 @@ class Deck {
   // the run. An exception it throws ends the run and leaves run() as it is.
   Deck& on_step(long every, StepHook hook);
 
-  // Runs the deck. Throws the DeckError of the failure's kind, or what a
-  // host callback threw.
+  // Runs the deck. Throws the DeckError of the failure's kind, what a host
+  // callback threw, or DeckInternalError.
   DeckResult run() const;
 
  private:
@@ -196,6 +223,8 @@ class Deck {
   int threads_ = 0;
   std::optional<SandboxLimits> sandbox_;
   std::string restart_;
+  double max_particles_ = 0;
+  double max_memory_mb_ = 0;
   std::vector<std::pair<std::string, HostFunction>> functions_;
   std::vector<std::pair<long, StepHook>> hooks_;
 };
