@@ -13,6 +13,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SPHLUA_OPENMP "Use OpenMP threads when available" ON)
 option(SPHLUA_WERROR "Treat warnings as errors" OFF)
+# The engine and the Lua layer are libraries a host links (cmake/package.cmake
+# installs them); OFF builds them static.
+option(BUILD_SHARED_LIBS "Build the sphlua libraries shared (OFF: static)" ON)
+option(SPHLUA_PYTHON "Build the Python module (import sphlua; needs pybind11)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -54,6 +58,11 @@ add_subdirectory(engine)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lua/CMakeLists.txt)
   add_subdirectory(lua)
 endif()
+if(SPHLUA_PYTHON)
+  add_subdirectory(python)
+endif()
+include(cmake/package.cmake)
+add_subdirectory(examples)
 
 include(CTest)
 # A build with effects compiled out (SPHLUA_WITHOUT, engine/CMakeLists.txt)

@@ -59,7 +59,7 @@ file(GLOB_RECURSE SPHLUA_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 foreach(src IN LISTS SPHLUA_PER_DIMENSION_SOURCES)
   list(REMOVE_ITEM SPHLUA_ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${src})
 endforeach()
-add_library(sphlua_engine STATIC ${SPHLUA_ENGINE_SOURCES})
+add_library(sphlua_engine ${SPHLUA_ENGINE_SOURCES})  # shared or static: BUILD_SHARED_LIBS
 target_link_libraries(sphlua_engine
   PUBLIC sphlua_engine_usage
   PRIVATE hdf5::hdf5 nlohmann_json::nlohmann_json fmt::fmt)

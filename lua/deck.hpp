@@ -1,5 +1,6 @@
 // What a deck run takes in (DeckConfig) and what it leaves behind for the
-// summary (DeckRecord). Plain data shared by the runner, main and the tests.
+// summary (DeckRecord, public: sphlua/deck.hpp). Plain data shared by the
+// runner, the host API, main and the tests.
 #pragma once
 #include <map>
 #include <optional>
@@ -7,6 +8,8 @@
 #include <utility>
 #include <variant>
 #include <vector>
+
+#include <sphlua/deck.hpp>
 
 #include "api/simulation.hpp"
 #include "errors.hpp"
@@ -37,24 +40,13 @@ struct DeckConfig {
   double max_particles = 0;                                 // --max-particles
   double max_memory_mb = 0;                                 // --max-memory
   bool stop_at_params = false;  // stop right after sph.params (--list-params): nothing else of the deck runs
+  // What a host adds (Deck::function, Deck::on_step): sph.host.<name>, and
+  // hooks installed on every simulation after the deck's own.
+  std::vector<std::pair<std::string, HostFunction>> functions;
+  std::vector<std::pair<long, StepHook>> hooks;
 };
 
-// A parameter's value keeps the type of its default (integers stay integers).
-using ParamValue = std::variant<bool, long long, double, std::string>;
-
-struct DeckRecord {
-  std::string deck;
-  std::map<std::string, ParamValue> parameters;  // after overrides
-  std::map<std::string, double> metrics;         // sim:report(name, value)
-  bool run_attempted = false;                    // a sim:run() reached the engine
-  bool running = false;                          // a run is in progress (the summary says "running")
-  std::optional<RunStats> stats;                 // of the last run: complete, or where it stopped
-  long failed_step = -1;                         // >= 0: the step at which the last run failed
-  std::string run_error;                         // why the last attempted run failed
-  std::string deck_error;                        // why the deck failed (possibly after its run)
-  std::optional<ErrorKind> failure;              // how the deck failed (status_name), if it did
-  std::string internal_error;                    // a failure of sphlua itself (exit 1, status "internal_error")
-  bool sandboxed = false;                        // the deck ran in the sandbox
-};
+using sphlua::DeckRecord;
+using sphlua::ParamValue;
 
 }  // namespace sphlua::lua

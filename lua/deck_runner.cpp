@@ -99,12 +99,21 @@ DeckRunner::~DeckRunner() {
   // Lua first: its finalisers release shapes, while the context (and the
   // engines the handles point into) must still exist.
   if (L_) {
-    interrupt::watch(nullptr);
+    interrupt::unwatch(L_);
     lua_close(L_);
   }
 }
 
 const DeckRecord& DeckRunner::record() const { return ctx_->record; }
+
+std::vector<SimulationResult> DeckRunner::take_simulations() {
+  std::vector<SimulationResult> out;
+  for (const auto& sim : ctx_->sims)
+    if (sim->engine) out.emplace_back(sim->name, sim->stats, std::shared_ptr<Simulation>(std::move(sim->engine)));
+  return out;
+}
+
+std::exception_ptr DeckRunner::host_exception() const { return ctx_->host_exception; }
 
 void DeckRunner::fail(ErrorKind kind, const std::string& text) {
   std::string message = text;

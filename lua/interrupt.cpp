@@ -69,6 +69,12 @@ std::string signal_name(int sig) {
 
 void watch(lua_State* L) { g_watched.store(L); }
 
+void unwatch(lua_State* L) {
+  // Only its own: a deck that ends leaves another's watch in place.
+  lua_State* mine = L;
+  g_watched.compare_exchange_strong(mine, nullptr);
+}
+
 EngineRun::EngineRun() { g_engine_runs.fetch_add(1); }
 EngineRun::~EngineRun() { g_engine_runs.fetch_sub(1); }
 

@@ -26,8 +26,12 @@ const std::atomic<int>* flag();
 std::string signal_name(int sig);
 
 // The deck's main Lua state, hooked by a signal outside engine runs
-// (nullptr: none).
+// (nullptr: none). Decks side by side in one process (a host's threads)
+// replace each other's watch: only the executable, which runs one deck,
+// installs the handlers that use it.
 void watch(lua_State* L);
+// Ends the watch of L if it is still the watched state.
+void unwatch(lua_State* L);
 
 // While alive, the engine is running: a signal only sets the flag, so that
 // the deck's callbacks finish and the step completes.

@@ -26,21 +26,18 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <sphlua/deck.hpp>
+#include <sphlua/parallel/threads.hpp>
 
-#include "api/simulation.hpp"
-#include "parallel/threads.hpp"
-#include "deck_runner.hpp"
 #include "field_list.hpp"
 #include "interrupt.hpp"
 #include "model_list.hpp"
 #include "sandbox_options.hpp"
-#include "summary.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using sphlua::lua::DeckConfig;
-using sphlua::lua::DeckError;
+using sphlua::DeckError;
 
 struct Arguments {
   std::string deck;
@@ -53,7 +50,7 @@ struct Arguments {
   int threads = 0;   // > 0: engine threads; 0: OMP_NUM_THREADS or all cores
   double max_particles = 0;  // > 0: --max-particles
   double max_memory_mb = 0;  // > 0: --max-memory
-  sphlua::lua::SandboxConfig sandbox;
+  sphlua::SandboxArguments sandbox;
   std::string restart;
 };
 
@@ -68,34 +65,27 @@ std::string unwritable(const fs::path& dir) {
   return {};
 }
 
-// "v0=20" -> {"v0", "20"}; anything else is a usage error.
-bool split_assignments(const std::vector<std::string>& in, DeckConfig& cfg) {
+// "v0=20" is an override; anything else is a usage error, found before the deck runs.
+bool check_assignments(const std::vector<std::string>& in) {
   for (const std::string& a : in) {
     const auto eq = a.find('=');
     if (eq == std::string::npos || eq == 0) {
       std::cerr << "sphlua: '" << a << "' is not a parameter override; write name=value\n";
       return false;
     }
-    cfg.overrides.emplace_back(a.substr(0, eq), a.substr(eq + 1));
   }
   return true;
 }
 
 int run(const Arguments& args) {
-  DeckConfig cfg;
-  cfg.path = args.deck;
-  cfg.dry_run = args.dry_run || args.list_params;
-  cfg.stop_at_params = args.list_params;
-  cfg.progress = args.progress;
-  cfg.steps = args.steps;
   if (args.threads > 0) sphlua::set_threads(args.threads);
-  cfg.sandbox = args.sandbox;
-  cfg.restart = args.restart;
-  cfg.max_particles = args.max_particles;
-  cfg.max_memory_mb = args.max_memory_mb;
-  if (!split_assignments(args.assignments, cfg)) return 2;
+  if (!check_assignments(args.assignments)) return 2;
   const fs::path out_dir = args.out.empty() ? fs::path("out") / fs::path(args.deck).stem() : fs::path(args.out);
-  cfg.out_dir = out_dir.string();
+  sphlua::Deck deck(args.deck);
+  deck.arguments(args.assignments).output(out_dir.string()).dry_run(args.dry_run).progress(args.progress);
+  deck.parameters_only(args.list_params);
+  deck.steps(args.steps).restart(args.restart).max_particles(args.max_particles).max_memory(args.max_memory_mb);
+  if (args.sandbox.enabled) deck.sandbox(args.sandbox.limits);
 
   if (!fs::exists(args.deck)) {
     std::cerr << "sphlua: cannot open deck '" << args.deck << "'\n";
@@ -106,7 +96,7 @@ int run(const Arguments& args) {
               << "')\n";
     return 2;
   }
-  if (!cfg.dry_run) {
+  if (!args.dry_run && !args.list_params) {
     std::error_code ec;
     fs::create_directories(out_dir, ec);
     if (ec) {
@@ -123,39 +113,37 @@ int run(const Arguments& args) {
     return 2;
   }
 
-  sphlua::lua::DeckRunner runner(cfg, std::cout);
   int status = 0;
-  std::string internal;
+  sphlua::DeckResult result;
   try {
-    runner.run();
+    result = deck.run();
+    std::cout << result.printed << std::flush;
   } catch (const DeckError& e) {
-    std::cout.flush();
+    if (e.partial()) result = *e.partial();
+    std::cout << result.printed << std::flush;
     std::cerr << e.what() << '\n';
     status = e.exit_code();
-  } catch (const std::exception& e) {  // std::bad_alloc, a bug
-    std::cout.flush();
-    internal = std::string("sphlua: internal error: ") + e.what();
-    std::cerr << internal << '\n';
+  } catch (const sphlua::DeckInternalError& e) {  // std::bad_alloc, a bug
+    if (e.partial()) result = *e.partial();
+    std::cout << result.printed << std::flush;
+    std::cerr << e.what() << '\n';
     status = 1;
   }
   // A summary whenever a run was attempted, however the deck ended: it
   // replaces the "running" one the run started with.
-  sphlua::lua::DeckRecord record = runner.record();
   if (args.list_params) {
-    if (status == 0) std::cout << sphlua::lua::parameters_json(record).dump(2) << '\n';
+    if (status == 0) std::cout << result.parameters_json() << '\n';
     return status;
   }
-  record.running = false;
-  if (!internal.empty()) record.internal_error = internal;
-  if (!args.dry_run && (record.run_attempted || !record.metrics.empty())) {
+  if (!args.dry_run && (result.run_attempted || !result.metrics.empty())) {
     const fs::path file = out_dir / "summary.json";
     try {
-      sphlua::lua::write_summary(file, record);
+      result.write_summary(file.string());
     } catch (const std::exception& e) {
       std::cerr << "sphlua: " << e.what() << '\n';
       if (status == 0) status = 5;
     }
-    sphlua::lua::print_summary(std::cout, record);
+    std::cout << result.summary_text();
     std::cout << "   summary     " << file.string() << '\n';
   }
   return status;
@@ -230,8 +218,8 @@ int main(int argc, char** argv) {
                  "refuse a deck whose bodies are estimated to need more than MB megabytes "
                  "(default: half of this machine's memory)")
       ->check(positive_number());
-  sphlua::lua::add_sandbox_options(app, args.sandbox, positive_integer(std::numeric_limits<long long>::max()),
-                                   positive_number());
+  sphlua::add_sandbox_options(app, args.sandbox, positive_integer(std::numeric_limits<long long>::max()),
+                              positive_number());
   app.add_option("--restart", args.restart, "continue from a checkpoint written by sim:checkpoint (same deck and parameters)");
   app.set_version_flag("--version", std::string("sphlua ") + sphlua::version());
   app.add_flag_callback(
@@ -254,7 +242,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);  // prints help, version or the error
     return code == 0 ? 0 : 2;
   }
-  sphlua::lua::apply_sandbox_options(app, args.sandbox);
+  sphlua::apply_sandbox_options(app, args.sandbox);
   try {
     return run(args);
   } catch (const std::exception& e) {

@@ -26,6 +26,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/regression/exact.cmake)
 # The accuracy-against-cost study, --quick (tools/study.py).
 include(${CMAKE_CURRENT_SOURCE_DIR}/regression/study.cmake)
 
+# The installed package and the examples against it (tests/install/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/install/install.cmake)
+
 # The documentation and tools/plot (tests/docs/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/docs/docs.cmake)
 

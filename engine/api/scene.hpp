@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "models/parameters.hpp"
+#include "../models/parameters.hpp"  // relative: the installed tree has the same layout
 
 namespace sphlua {
 

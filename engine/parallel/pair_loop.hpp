@@ -123,6 +123,20 @@ KernelGeometry<D> kernel_geometry(const PairList<D>& pl, const PS& P, std::vecto
   return {P.x.data(), P.h.data(), inverse_h(P.h, ih), pl.wendland()};
 }
 
+// The kernel buffers of near_rows, one pair per thread for every pass and
+// dimension (a row loop never runs inside another). One object, not one per
+// instantiation of near_rows: a shared engine's static TLS block is then 48
+// bytes instead of a pair for each of the ~100 row types, which glibc's
+// static TLS reserve for dlopen'ed libraries (the Lua and Python modules,
+// initial-exec TLS: cmake/package.cmake) cannot hold.
+struct KernelScratch {
+  std::vector<Real> w, f;  // grown once per thread, never per step
+};
+inline KernelScratch& kernel_scratch() {
+  static thread_local KernelScratch scratch;
+  return scratch;
+}
+
 template <class G>
 struct IsKernelGeometry : std::false_type {};
 template <int D>
@@ -139,7 +153,9 @@ template <int D, class G, class R>
   const G geom = geom0;
   const R row = row0;
   if constexpr (IsKernelGeometry<G>::value) {
-    static thread_local std::vector<Real> wbuf, fbuf;  // grown once per thread, never per step
+    KernelScratch& scratch = kernel_scratch();
+    std::vector<Real>& wbuf = scratch.w;
+    std::vector<Real>& fbuf = scratch.f;
     for (std::size_t i = i0; i < i1; ++i) {
       std::size_t n = 0;
       pl.visit_near_with(
