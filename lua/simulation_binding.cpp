@@ -185,6 +185,10 @@ int simulation(lua_State* L) {
                    .value_or(sc.contact);
   // The volume form suits neighbours of very different masses (docs/formulation.md 3).
   sc.volume_continuity = opt.choice<bool>("continuity", {{"mass", false}, {"volume", true}}).value_or(false);
+  // The smoothing length: hdx x the body's spacing throughout, or following
+  // the density (docs/smoothing.md).
+  sc.smoothing = opt.choice<Smoothing>("smoothing", {{"constant", Smoothing::Constant}, {"variable", Smoothing::Variable}})
+                     .value_or(sc.smoothing);
   // Randles-Libersky correction of the velocity gradient (needs strength; the engine checks).
   sc.gradient_correction = opt.boolean("gradient_correction").value_or(false);
   if (opt.has("planar")) {

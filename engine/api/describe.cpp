@@ -12,6 +12,7 @@ std::string describe_scene(const SceneDescription& d) {
   std::ostringstream o;
   o << "scene: dim " << d.dim << ", " << d.particles << " particles, kernel "
     << (scene.kernel == KernelKind::WendlandC2 ? "Wendland C2" : "cubic spline") << ", hdx " << scene.hdx << ", ";
+  if (fields.variable_h) o << "variable h (h^D rho constant per particle), ";
   if (scene.dt > 0) o << "fixed dt " << scene.dt;
   else o << "CFL " << scene.cfl;
   o << ", t_end " << scene.t_end << "\n";

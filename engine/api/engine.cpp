@@ -44,6 +44,7 @@ Engine<D>::Engine(SceneSpec scene) : scene_(std::move(scene)), fx_(scene_effects
   pipe_ = std::move(built.pipe);
   mirror_ = std::move(built.mirror);
   pairs_.skin = scene_.neighbour_skin;
+  pairs_.track_h = fx_.fields.variable_h;
   const int nb = static_cast<int>(scene_.bodies.size());
   body_pair_force_.assign(nb * nb, Vec::Zero());
   contact_closed_.assign(nb * nb, 0);

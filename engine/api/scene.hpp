@@ -165,6 +165,9 @@ struct GuardSpec {
 // unknown) or plane stress (sigma_zz = 0, eps_zz solved; physics/plane_stress.hpp).
 enum class Planar { Strain, Stress };
 
+// How each particle's smoothing length evolves (docs/smoothing.md).
+enum class Smoothing { Constant, Variable };
+
 // An optional pass the deck enabled by name (models/registry.hpp PassModel).
 struct OptionalPassSpec {
   std::string name;
@@ -187,6 +190,10 @@ struct SceneSpec {
   CorrectionSpec correction;
   ContactMode contact = ContactMode::CompressionOnly;
   bool volume_continuity = false;  // continuity in the volume form (docs/formulation.md 3)
+  // The smoothing length: constant per particle (hdx times its body's
+  // spacing for the whole run) or following the density, h^D rho constant
+  // per particle (physics/smoothing_length_pass.hpp, docs/smoothing.md).
+  Smoothing smoothing = Smoothing::Constant;
   // Kernel-gradient correction of the velocity gradient (Randles & Libersky
   // 1996; physics/gradient_correction_pass.hpp). Needs a material with strength.
   bool gradient_correction = false;

@@ -188,7 +188,7 @@ class MirrorPass final : public Pass<D> {
         // The ghost set changes only when the neighbour list is rebuilt
         // (the same test decides both), so the Verlet candidates stay valid.
         m_->reflect_penetrating(ctx.P);
-        if (ctx.pairs.rebuild_due(ctx.P.x, ctx.P.owned)) m_->rebuild(ctx.P, 1.0 + ctx.pairs.skin);
+        if (ctx.pairs.rebuild_due(ctx.P.x, ctx.P.h, ctx.P.owned)) m_->rebuild(ctx.P, 1.0 + ctx.pairs.skin);
         else m_->update_positions(ctx.P);
         break;
       case MirrorHook::Velocity: m_->sync_velocity(ctx.P); break;

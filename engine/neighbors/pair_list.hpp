@@ -8,7 +8,12 @@
 // Verlet list: the candidates of particle i are the j within
 // (1 + skin) support h_ij, found with the cell grid; they serve until some
 // particle has moved more than skin/2 support h_min since, so every pair
-// within the support is still among them. Each step (update()) the
+// within the support is still among them. With a variable smoothing length
+// (track_h) h may also grow: if no h has grown by more than a fraction g
+// since the build, h_ij <= (1 + g) h0_ij, and a pair within the support now
+// (r < support h_ij) was within r + 2 d_max < support (1 + skin) h0_ij at the
+// build as long as 2 d_max <= (skin - g) support h0_min: the list is rebuilt
+// when that fails. Each step (update()) the
 // candidates within the support are copied, in candidate order, into the
 // pair slots of particle i: the "near" ones forwards from the start of i's
 // slot range, the "far" ones backwards from its end (then put back in
@@ -73,6 +78,9 @@ class PairList {
   // run, which rebuilds from the same positions, has the same pairs in the
   // same slots (engine_checkpoint.hpp).
   bool force_rebuild = false;
+  // The smoothing lengths may change between rebuilds (a variable smoothing
+  // length): their growth since the build counts against the skin too.
+  bool track_h = false;
 
   std::size_t size() const { return total_; }
   std::size_t slots() const { return slots_; }
@@ -164,12 +172,20 @@ class PairList {
 
   // Whether the candidates must be rebuilt before the next update: the
   // particle count changed, or a particle moved more than the skin allows.
-  bool rebuild_due(const std::vector<Vec>& x, std::size_t owned) const {
+  bool rebuild_due(const std::vector<Vec>& x, const std::vector<Real>& h, std::size_t owned) const {
     if (skin <= 0 || x.size() != n_built_ || owned != owned_built_) return true;
-    const Real lim = 0.5 * skin * support_ * hmin_;
+    Real margin = skin;
+    const long n = static_cast<long>(owned);
+    if (track_h) {
+      Real growth = 0;  // the largest h_i / h0_i - 1
+#pragma omp parallel for schedule(static) reduction(max : growth)
+      for (long i = 0; i < n; ++i) growth = std::max(growth, h[i] / h0_[i] - 1.0);
+      margin -= growth;
+      if (!(margin > 0)) return true;
+    }
+    const Real lim = 0.5 * margin * support_ * hmin_;
     const Real lim2 = lim * lim;
     Real worst = 0;
-    const long n = static_cast<long>(owned);
 #pragma omp parallel for schedule(static) reduction(max : worst)
     for (long i = 0; i < n; ++i) worst = std::max(worst, (x[i] - x0_[i]).squaredNorm());
     return worst > lim2;
@@ -197,7 +213,7 @@ class PairList {
     wendland_ = std::is_same_v<Kernel, WendlandC2<D>>;
     x_ = &x;
     h_ = &h;
-    if (force || force_rebuild || rebuild_due(x, owned)) {
+    if (force || force_rebuild || rebuild_due(x, h, owned)) {
       rebuild<Kernel>(x, h, body, owned);
       force_rebuild = false;
     }
@@ -227,6 +243,7 @@ class PairList {
     owned_built_ = owned;
     support_ = Kernel::support;
     x0_.assign(x.begin(), x.begin() + static_cast<long>(owned));
+    if (track_h) h0_.assign(h.begin(), h.begin() + static_cast<long>(owned));
     slot_.assign(owned, Slots{});
     const std::size_t nchunks = (owned + kChunk - 1) / kChunk;
     cj_.resize(nchunks);
@@ -344,6 +361,7 @@ class PairList {
   std::vector<std::vector<int>> cj_, pj_;  // per chunk: candidates, pair slots (same size)
   std::vector<std::size_t> base_;          // per chunk: its first slot
   std::vector<Vec> x0_;
+  std::vector<Real> h0_;  // track_h: the smoothing lengths at the build
   const std::vector<Vec>* x_ = nullptr;
   const std::vector<Real>* h_ = nullptr;
   std::size_t n_built_ = static_cast<std::size_t>(-1), owned_built_ = 0;

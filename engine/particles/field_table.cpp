@@ -14,6 +14,7 @@ const char* field_owner_name(FieldOwner o) {
     case FieldOwner::Friction: return "wall friction";
     case FieldOwner::PlaneStress: return "plane stress";
     case FieldOwner::WorkVelocity: return "viscosity with the leapfrog";
+    case FieldOwner::VariableH: return "variable smoothing length";
   }
   return "?";
 }

@@ -53,4 +53,5 @@
   F(alpha_av, Real, AvSwitch, State, true, "-", "the particle's own AV alpha (AV switch)", "")             \
   F(friction_power, Real, Friction, None, true, "W", "kinetic energy turned into heat by wall friction", "") \
   F(thickness, Real, PlaneStress, None, true, "-", "thickness over the initial thickness (plane stress)", "") \
-  F(v_work, Vec, WorkVelocity, None, true, "m/s", "the velocity the last momentum pass saw", "-")
+  F(v_work, Vec, WorkVelocity, None, true, "m/s", "the velocity the last momentum pass saw", "-")              \
+  F(h_rho, Real, VariableH, Made, true, "kg m^(D-3)", "h^D rho, which a variable smoothing length keeps", "")

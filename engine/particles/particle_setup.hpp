@@ -3,7 +3,8 @@
 // one per particle), mass rho x the lattice's site volume (dx^D for the
 // cubic lattice), h = hdx x the lattice's equivalent spacing (dx for the
 // cubic lattice; geometry/lattice.hpp), its initial velocities and internal
-// energies, and a stable id (the build order). The scene's own copies of the
+// energies, and a stable id (the build order). With a variable smoothing
+// length, h^D rho of that first state is what the particle's h keeps. The scene's own copies of the
 // per-particle arrays are released once the particles hold them.
 #pragma once
 #include <cmath>
@@ -35,6 +36,7 @@ void fill_particles(Particles<D>& P, SceneSpec& scene, const FieldSet& fields, s
       P.m[k] = P.rho[k] * vol;
       if (!body.e.empty()) P.e[k] = body.e[q];
       P.h[k] = scene.hdx * spacing;
+      if (fields.variable_h) P.h_rho[k] = std::pow(P.h[k], D) * P.rho[k];
       P.body[k] = static_cast<int>(b);
       P.material[k] = body.material;
       P.fixed[k] = body.fixed ? 1 : 0;

@@ -16,7 +16,7 @@
 namespace sphlua {
 
 // The effects that own fields (the `owner` column of the field table).
-enum class FieldOwner { Always, Strength, Viscosity, Correction, ArtificialStress, Xsph, AvSwitch, Friction, PlaneStress, WorkVelocity };
+enum class FieldOwner { Always, Strength, Viscosity, Correction, ArtificialStress, Xsph, AvSwitch, Friction, PlaneStress, WorkVelocity, VariableH };
 
 struct FieldSet {
   bool strength = false;    // S, L, eps_p
@@ -28,6 +28,7 @@ struct FieldSet {
   bool friction = false;    // friction_power (walls with Coulomb friction)
   bool plane_stress = false;  // thickness (2-D plane stress)
   bool work_velocity = false;  // v_work: leapfrog with AV (the work pass recomputes the old AV)
+  bool variable_h = false;     // h_rho: the smoothing length follows the density
 
   constexpr bool has(FieldOwner o) const {
     switch (o) {
@@ -41,6 +42,7 @@ struct FieldSet {
       case FieldOwner::Friction: return friction;
       case FieldOwner::PlaneStress: return plane_stress;
       case FieldOwner::WorkVelocity: return work_velocity;
+      case FieldOwner::VariableH: return variable_h;
     }
     return false;
   }

@@ -13,6 +13,7 @@
 #include "physics/body_force_pass.hpp"
 #include "physics/correction_pass.hpp"
 #include "physics/gradient_correction_pass.hpp"
+#include "physics/smoothing_length_pass.hpp"
 #include "physics/xsph_pass.hpp"
 #include "pipeline/compiled_effects.hpp"
 #include "pipeline/pass_factories.hpp"
@@ -41,6 +42,8 @@ BuiltPipeline<D> build_pipeline(const SceneSpec& scene, const SceneEffects& fx, 
   // The leapfrog books the work of the old forces on old pairs (Stage::Work);
   // the predictor-corrector has no such pass: each evaluation books its own.
   if (fx.leapfrog) pipe.add(make_work_pass<D>(fx.pair, o));
+  // h from the density before the ghosts and the pair list read it
+  if (P.fields.variable_h) pipe.add(std::make_unique<SmoothingLengthPass<D>>());
   if (out.mirror) pipe.add(std::make_unique<MirrorPass<D>>(out.mirror, MirrorHook::Rebuild));
   out.store = kStorePairs<D>;
   pipe.add(make_neighbour_pass<D>(wendland, scene.neighbour_skin, out.store));

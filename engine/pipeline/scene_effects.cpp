@@ -19,6 +19,7 @@ SceneEffects scene_effects(const SceneSpec& scene, int dim) {
   if (fs.av_switch && !(scene.viscosity.alpha > 0))
     throw SceneError("switch", "an AV switch scales alpha (and beta with it): it needs viscosity alpha > 0");
   out.leapfrog = scene.integrator == IntegratorKind::Leapfrog;
+  fs.variable_h = scene.smoothing == Smoothing::Variable;
   fs.work_velocity = fs.viscosity && out.leapfrog;
   if (fs.artificial_stress && !fs.strength)
     throw SceneError("artificial_stress", "artificial stress acts on the stress tensor: it needs a material with strength");
