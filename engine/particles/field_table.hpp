@@ -54,4 +54,5 @@
   F(friction_power, Real, Friction, None, true, "W", "kinetic energy turned into heat by wall friction", "") \
   F(thickness, Real, PlaneStress, None, true, "-", "thickness over the initial thickness (plane stress)", "") \
   F(v_work, Vec, WorkVelocity, None, true, "m/s", "the velocity the last momentum pass saw", "-")              \
-  F(h_rho, Real, VariableH, Made, true, "kg m^(D-3)", "h^D rho, which a variable smoothing length keeps", "")
+  F(h_rho, Real, VariableH, Made, true, "kg m^(D-3)", "h^D rho, which a variable smoothing length keeps", "")      \
+  F(drho_h, Real, VariableH, None, true, "kg/m^3/s", "the grad-h part of drho (variable smoothing length)", "")

@@ -1,5 +1,7 @@
 // Pair pass 1 (docs/formulation.md 3 and 11.3), with the velocity of the half step:
 //   d rho_i/dt = sum_j m_j v_ij . grad_i W_ij
+//   (variable smoothing length, VariableH: + sum_j m_j (dW/dh)(r_ij, h_ij) dh_ij/dt
+//    + m_i (dW/dh)(0, h_i) dh_i/dt, the grad-h terms: see below)
 //   (volume form, option: rho_i sum_j (m_j/rho_j) v_ij . grad_i W_ij, better
 //    where neighbours have very different masses: bonded heavy blocks, two materials)
 //   L_i        = - sum_j (m_j/rho_j) v_ij (x) grad_i W_ij        (Strength only)
@@ -40,7 +42,24 @@
 namespace sphlua {
 
 // The flags the continuity pass reads.
-inline constexpr unsigned kContinuityBits = kStrengthBit | kVolumeBit;
+inline constexpr unsigned kContinuityBits = kStrengthBit | kVolumeBit | kVariableHBit;
+
+// With a variable smoothing length, W_ij changes with h as well as with r:
+//   d/dt W(r_ij, h_ij) = v_ij . grad_i W_ij + (dW/dh) dh_ij/dt,
+//   dW/dh = -(D W + r dW/dr) / h = -(D W + r^2 F) / h.
+// With the grad-h terms (the particle's own, m_i W(0, h_i), included) the
+// continuity equation is the time derivative of the density
+// sum_j m_j W(r_ij, h_ij) (j = i too), as it is with a constant h: the
+// density stays what the particle spacing says, up to its initial offset
+// (a free surface keeps its initial density). Without it the integrated
+// density drifts from the spacing wherever h changes: measured on Noh's
+// problem (decks/noh.lua, n = 200), 11 % above the post-shock density where
+// constant h is 5 % above. dh/dt is the last evaluation's, from its density
+// rate: dh_i/dt = -(h_i / (D rho_i)) drho_i/dt (h_i^D rho_i constant).
+// The grad-h part is kept apart (drho_h): the energy equation books the
+// work of the pressure forces, which do not see it (momentum_pass.hpp), so
+// total energy stays conserved (measured on the 2-D Sedov blast: +2 % of
+// the blast energy by t_end when the grad-h part was booked as work too).
 
 // Store: W and F of every pair slot, evaluated by the neighbour pass's
 // filter, are read from the store and serve the later passes on the same
@@ -50,7 +69,7 @@ inline constexpr unsigned kContinuityBits = kStrengthBit | kVolumeBit;
 // skip the others.
 template <int D, PairFlags Fl, bool Store = kStorePairs<D>>
 class ContinuityPass final : public Pass<D> {
-  static constexpr bool Strength = Fl.strength, Volume = Fl.volume;
+  static constexpr bool Strength = Fl.strength, Volume = Fl.volume, VariableH = Fl.variable_h;
 
  public:
   explicit ContinuityPass(Real hdx = 1.0, bool contact = false) : hdx_(hdx), contact_(contact) {}
@@ -70,12 +89,24 @@ class ContinuityPass final : public Pass<D> {
     // m/rho per particle, once: the same division the pair terms took per
     // pair (two per pair), so bitwise the same values
     if constexpr (Strength || Volume) vol_.resize(n);
+    if constexpr (VariableH) hdot_.resize(n);
+    const bool wendland = ctx.pairs.wendland();
     for_each_particle(n, [&](std::size_t i) {
-      P.drho[i] = 0.0;
-      if constexpr (Strength) P.L[i].setZero();
       if constexpr (Strength || Volume) vol_[i] = P.m[i] / P.rho[i];
+      if constexpr (VariableH) {
+        // the last evaluation's rate; the particle's own term of the kernel
+        // sum, m_i W(0, h_i), changes with h_i too
+        hdot_[i] = -P.h[i] / (D * P.rho[i]) * P.drho[i];
+        const Real self = -D * kernel_W<D>(wendland, 0.0, P.h[i]) / P.h[i] * hdot_[i];
+        P.drho[i] = (Volume ? vol_[i] : P.m[i]) * self;
+        P.drho_h[i] = P.drho[i];
+      } else {
+        P.drho[i] = 0.0;
+      }
+      if constexpr (Strength) P.L[i].setZero();
     });
     const Real* vol = vol_.data();
+    hd_ = hdot_.data();
     if (contact_) decide_contact(ctx);
     const ParticleView<D> view(P);
     if constexpr (Store) {
@@ -83,20 +114,20 @@ class ContinuityPass final : public Pass<D> {
       if (st.geometry) {
         // the neighbour pass's filter evaluated W and F (PairList::update)
         for_each_row_with(ctx.pairs, StoredGeometry<D>{P.x.data(), st.W.data(), st.F.data()},
-                          Row<false, false>{view, vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data(), false},
-                          Row<false, true>{view, vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data(), contact_});
+                          Row<false, false>{view, vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data(), false, hd_, P.drho_h.data()},
+                          Row<false, true>{view, vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data(), contact_, hd_, P.drho_h.data()});
       } else {
         st.W.resize(ctx.pairs.slots());
         st.F.resize(ctx.pairs.slots());
         for_each_row_with(ctx.pairs, kernel_geometry(ctx.pairs, P, ih_),
-                          Row<true, false>{view, vol, P.drho.data(), P.L.data(), st.W.data(), st.F.data(), ctx.active.data(), false},
-                          Row<true, true>{view, vol, P.drho.data(), P.L.data(), st.W.data(), st.F.data(), ctx.active.data(), contact_});
+                          Row<true, false>{view, vol, P.drho.data(), P.L.data(), st.W.data(), st.F.data(), ctx.active.data(), false, hd_, P.drho_h.data()},
+                          Row<true, true>{view, vol, P.drho.data(), P.L.data(), st.W.data(), st.F.data(), ctx.active.data(), contact_, hd_, P.drho_h.data()});
         st.geometry = true;
       }
     } else {
       for_each_row_with(ctx.pairs, kernel_geometry(ctx.pairs, P, ih_),
-                        Row<false, false>{view, vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data(), false},
-                        Row<false, true>{view, vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data(), contact_});
+                        Row<false, false>{view, vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data(), false, hd_, P.drho_h.data()},
+                        Row<false, true>{view, vol, P.drho.data(), P.L.data(), nullptr, nullptr, ctx.active.data(), contact_, hd_, P.drho_h.data()});
     }
     if constexpr (Volume) volume_scale(ctx);
   }
@@ -119,19 +150,23 @@ class ContinuityPass final : public Pass<D> {
     Real* Fk;
     const unsigned char* active;
     bool contact;
+    const Real* hdot;  // VariableH: dh/dt per particle
+    Real* drho_h;      // VariableH: the grad-h part of drho
 
     struct Acc {
-      Real drho;
+      Real drho, drho_h;
       Mat L;
     };
     Acc begin(std::size_t i) const {
       Acc acc;
       acc.drho = drho[i];
+      if constexpr (VariableH) acc.drho_h = drho_h[i];
       if constexpr (Strength) acc.L = L[i];
       return acc;
     }
     void end(std::size_t i, const Acc& acc) const {
       drho[i] = acc.drho;
+      if constexpr (VariableH) drho_h[i] = acc.drho_h;
       if constexpr (Strength) L[i] = acc.L;
     }
     void pair(Acc& acc, std::size_t k, const Pair<D>& pr) const {
@@ -148,6 +183,16 @@ class ContinuityPass final : public Pass<D> {
         acc.drho += P.m[j] * vdw;
         drho[j] += P.m[i] * vdw;
       }
+      if constexpr (VariableH) {
+        const Real hij = 0.5 * (P.h[i] + P.h[j]);
+        const Real dwdh = -(D * pr.W + pr.xij.squaredNorm() * pr.F) / hij;
+        const Real rate = dwdh * 0.5 * (hdot[i] + hdot[j]);
+        const Real ri = (Volume ? vol[j] : P.m[j]) * rate, rj = (Volume ? vol[i] : P.m[i]) * rate;
+        acc.drho += ri;
+        drho[j] += rj;
+        acc.drho_h += ri;
+        drho_h[j] += rj;
+      }
       if constexpr (Strength) {
         const Mat vg = vij * g.transpose();
         acc.L -= vol[j] * vg;
@@ -158,7 +203,10 @@ class ContinuityPass final : public Pass<D> {
 
   void volume_scale(StepContext<D>& ctx) {
     auto& P = ctx.P;
-    for_each_particle(P.size(), [&](std::size_t i) { P.drho[i] *= P.rho[i]; });
+    for_each_particle(P.size(), [&](std::size_t i) {
+      P.drho[i] *= P.rho[i];
+      if constexpr (VariableH) P.drho_h[i] *= P.rho[i];
+    });
   }
   void decide_contact(StepContext<D>& ctx) {
     const auto& P = ctx.P;
@@ -232,6 +280,8 @@ class ContinuityPass final : public Pass<D> {
   bool contact_;
   std::vector<Real> vol_;  // m/rho per particle (scratch)
   std::vector<Real> ih_;   // 1/h per particle (scratch)
+  std::vector<Real> hdot_;  // VariableH: dh/dt per particle (scratch)
+  const Real* hd_ = nullptr;
   std::vector<typename Dim<D>::Vec> centroid_;
   std::vector<Real> mass_;
   CutPairs own_cut_, next_cut_;

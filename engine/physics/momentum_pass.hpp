@@ -151,12 +151,14 @@ class MomentumPass final : public Pass<D> {
     const bool matrices = Strength || P.fields.friction;
     // the velocity this pass sees, for the work pass's AV on the next step
     const bool keep_v = AV && !P.v_work.empty();
+    const bool variable_h = P.fields.variable_h;
     for_each_particle(n, [&](std::size_t i) {
       P.a[i].setZero();
       P.de[i] = 0.0;
       if (matrices) sr2[i] = stress_weight<D, Strength, Volume>(P, static_cast<int>(i));
       if constexpr (!Strength) pw_[i] = pressure_weight<D, Volume>(P, static_cast<int>(i));
-      if constexpr (kOwnWork) P.de_new[i] = -pw_[i] * P.drho[i];
+      // (the grad-h part of a variable h's drho is no work of these forces: continuity_pass.hpp)
+      if constexpr (kOwnWork) P.de_new[i] = -pw_[i] * (variable_h ? P.drho[i] - P.drho_h[i] : P.drho[i]);
       else P.de_new[i] = 0.0;
       if constexpr (AV) {
         P.a_av[i].setZero(); P.de_av[i] = 0.0; P.mu_max[i] = 0.0;

@@ -28,6 +28,7 @@ struct PairFlags {
   bool artificial_stress = false;  // needs strength
   bool volume = false;             // volume-form continuity and momentum
   bool xsph = false;               // XSPH, fused into the leapfrog's work pass
+  bool variable_h = false;         // the grad-h term of the continuity equation (variable smoothing length)
 
   constexpr bool operator==(const PairFlags&) const = default;
   // Combinations no scene can ask for (the scene checks refuse them first).
@@ -42,16 +43,19 @@ enum PairBit : unsigned {
   kArtificialStressBit = 1u << 3,
   kVolumeBit = 1u << 4,
   kXsphBit = 1u << 5,
+  kVariableHBit = 1u << 6,
 };
-inline constexpr unsigned kPairBitCount = 6;
+inline constexpr unsigned kPairBitCount = 7;
 
 constexpr PairFlags pair_flags_of(unsigned bits) {
   return {(bits & kViscosityBit) != 0, (bits & kAvSwitchBit) != 0,        (bits & kStrengthBit) != 0,
-          (bits & kArtificialStressBit) != 0, (bits & kVolumeBit) != 0, (bits & kXsphBit) != 0};
+          (bits & kArtificialStressBit) != 0, (bits & kVolumeBit) != 0, (bits & kXsphBit) != 0,
+          (bits & kVariableHBit) != 0};
 }
 constexpr unsigned pair_bits_of(const PairFlags& f) {
   return (f.viscosity ? kViscosityBit : 0u) | (f.av_switch ? kAvSwitchBit : 0u) | (f.strength ? kStrengthBit : 0u) |
-         (f.artificial_stress ? kArtificialStressBit : 0u) | (f.volume ? kVolumeBit : 0u) | (f.xsph ? kXsphBit : 0u);
+         (f.artificial_stress ? kArtificialStressBit : 0u) | (f.volume ? kVolumeBit : 0u) | (f.xsph ? kXsphBit : 0u) |
+         (f.variable_h ? kVariableHBit : 0u);
 }
 
 // The bits an effect compiled out of this build (pipeline/compiled_effects.hpp)

@@ -68,6 +68,8 @@ SceneEffects scene_effects(const SceneSpec& scene, int dim) {
   out.pair.xsph = fs.xsph && out.leapfrog;
   out.continuity = out.pair;
   out.continuity.volume = scene.volume_continuity;
+  // Only continuity reads h's rate (its grad-h term); the other passes take h as it is.
+  out.continuity.variable_h = fs.variable_h;
   if (fs.correction == false && scene.correction.kind != CorrectionKind::Off)
     out.notes.push_back("correction requested but viscosity is off: there is no AV to correct, no correction pass");
   if (out.multibody && !out.contact)
