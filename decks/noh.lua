@@ -13,11 +13,18 @@
 --
 -- Why variable h (docs/smoothing.md): the shock compresses the gas 4 times,
 -- so with h constant each post-shock particle has 4 times the neighbours of
--- the inflow, a kernel 4 times wider than its spacing. Measured at n = 200
--- (tools/noh_table.py, results/noh/): see the table; with smoothing =
--- "constant" the post-shock density comes out several per cent high and
--- the error does not fall with resolution, with "variable" it is within
--- 2 %.
+-- the inflow, a kernel 4 times wider than its spacing. Measured
+-- (tools/noh_table.py, results/noh/table.md): post-shock density +0.5 %
+-- with variable h at every n from 100 to 800, +2.6 % with constant h (the
+-- same at every n: it does not converge); L1 density error 1.3 % against
+-- 2.4 % at n = 200.
+--
+-- cfl = 0.15: the leapfrog advances rho with the velocity of the half step
+-- at the new positions, an error of first order in dt where the velocity
+-- jumps, and every particle crosses the shock in the same number of steps
+-- at any n, so the error does not fall with resolution either. At cfl 0.3
+-- the post-shock density is +2.2 % (variable h) and +5.3 % (constant h);
+-- the predictor-corrector gives -0.8 % and -0.1 % at cfl 0.3.
 --
 -- Set-up: the gas fills [0, L], L = 1, n particles (dx = L / n, mass rho0
 -- dx), all at -u0; the wall is a mirror plane. The far end is free: the gas

@@ -27,3 +27,48 @@ add_test(NAME "deck: sod with AV alone within 1 % (L1 density, shock position)"
   COMMAND ${SPHLUA_SYSTEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py S=${SOD_OUT}/summary.json
     "S.l1_rho_rel < 0.01" "abs(S.shock_position_err) < 0.01" "S.particles == 400" "S.t_final >= 0.2 * (1 - 1e-12)")
 set_tests_properties("deck: sod with AV alone within 1 % (L1 density, shock position)" PROPERTIES FIXTURES_REQUIRED sod_run)
+
+# decks/noh.lua at 100 particles (0.2 s): its exact post-shock state and its
+# metrics against tools/exact (check_noh.py), and the variable smoothing
+# length against the constant one. Measured (results/noh/): post-shock
+# density +0.46 % with variable h, +2.46 % with constant h (+2.6 % at every
+# finer n: constant h does not converge); variable h without the continuity
+# equation's grad-h terms gave +11 %, with the sign of dh/dt reversed -32 %.
+set(NOH_OUT ${CMAKE_BINARY_DIR}/test-out/noh)
+add_test(NAME "deck: noh with variable h runs" COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/noh.lua n=100 --out ${NOH_OUT}/variable)
+set_tests_properties("deck: noh with variable h runs" PROPERTIES FIXTURES_SETUP noh_variable)
+add_test(NAME "deck: noh with constant h runs"
+  COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/noh.lua n=100 smoothing=constant --out ${NOH_OUT}/constant)
+set_tests_properties("deck: noh with constant h runs" PROPERTIES FIXTURES_SETUP noh_constant)
+add_test(NAME "exact: noh deck's solution and metrics against tools/exact"
+  COMMAND ${SPHLUA_SYSTEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_noh.py ${NOH_OUT}/variable)
+set_tests_properties("exact: noh deck's solution and metrics against tools/exact" PROPERTIES FIXTURES_REQUIRED noh_variable)
+add_test(NAME "deck: noh post-shock density within 1.5 % with variable h, closer than with constant h"
+  COMMAND ${SPHLUA_SYSTEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py
+    V=${NOH_OUT}/variable/summary.json C=${NOH_OUT}/constant/summary.json
+    "abs(V.rho_post_err) < 0.015" "abs(V.shock_position_err) < 0.04" "V.l1_rho_rel < 0.03"
+    "C.rho_post_err > 0.02" "abs(V.rho_post_err) < 0.5 * abs(C.rho_post_err)" "V.particles == 100")
+set_tests_properties("deck: noh post-shock density within 1.5 % with variable h, closer than with constant h"
+  PROPERTIES FIXTURES_REQUIRED "noh_variable;noh_constant")
+
+# decks/sedov.lua at 50 x 50 particles (2 s): xi0 and the exact radius
+# against tools/exact (check_sedov.py), and the shock radius. Measured: +2.5 %
+# with variable h (-2.3 % at n = 100), -7.5 % with constant h (-16 % at
+# n = 100: the constant h, sized for the ambient gas, is far too small for
+# the rarefied interior and too large for the shell).
+set(SEDOV_OUT ${CMAKE_BINARY_DIR}/test-out/sedov)
+add_test(NAME "deck: sedov with variable h runs" COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/sedov.lua n=50 --out ${SEDOV_OUT}/variable)
+set_tests_properties("deck: sedov with variable h runs" PROPERTIES FIXTURES_SETUP sedov_variable)
+add_test(NAME "deck: sedov with constant h runs"
+  COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/sedov.lua n=50 smoothing=constant --out ${SEDOV_OUT}/constant)
+set_tests_properties("deck: sedov with constant h runs" PROPERTIES FIXTURES_SETUP sedov_constant)
+add_test(NAME "exact: sedov deck's xi0 and radius against tools/exact"
+  COMMAND ${SPHLUA_SYSTEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_sedov.py ${SEDOV_OUT}/variable)
+set_tests_properties("exact: sedov deck's xi0 and radius against tools/exact" PROPERTIES FIXTURES_REQUIRED sedov_variable)
+add_test(NAME "deck: sedov shock radius within 3.5 % with variable h (coarse), closer than with constant h"
+  COMMAND ${SPHLUA_SYSTEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py
+    V=${SEDOV_OUT}/variable/summary.json C=${SEDOV_OUT}/constant/summary.json
+    "abs(V.shock_radius_err) < 0.035" "abs(V.energy_err) < 0.002" "abs(C.shock_radius_err) > 0.05"
+    "abs(V.shock_radius_err) < 0.5 * abs(C.shock_radius_err)" "V.particles == 2500")
+set_tests_properties("deck: sedov shock radius within 3.5 % with variable h (coarse), closer than with constant h"
+  PROPERTIES FIXTURES_REQUIRED "sedov_variable;sedov_constant")
