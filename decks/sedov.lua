@@ -21,12 +21,13 @@
 -- square's edges are free: at t_end = 0.1 the shock (R = 0.317) is far from
 -- them.
 --
--- Measured (shock radius error at t_end): variable h +2.5 % at n = 50,
--- -1.8 % at n = 100; constant h -7.5 % and -16 % (its h, sized for the
--- ambient gas, is too large for the shell and far too small for the
--- rarefied interior). Not yet converging: at n = 150 variable h gives
--- -5.9 % (blast_h = dx), the shell lagging further behind as n grows, with
--- more of the energy left as heat in the hot core (docs/smoothing.md).
+-- Measured (shock radius error at t_end, blast_h = 0.02): variable h
+-- +2.4 % at n = 50, -1.8 % at n = 100, -2.1 % at n = 150; constant h -7.5 %
+-- at n = 50 and -16 % at n = 100 (its h, sized for the ambient gas, is too
+-- large for the shell and far too small for the rarefied interior). With
+-- the source shrinking with the lattice (blast_h = 0, i.e. dx) variable h
+-- gives -2.3 % at n = 100 and -5.9 % at n = 150: a source of a dozen
+-- particles leaves too much of the energy as heat in the core.
 --
 -- Metrics: the shock radius (the radial profile of the density, binned in
 -- rings of width dx: the outermost crossing of the mean of the ambient

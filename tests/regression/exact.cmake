@@ -52,8 +52,8 @@ set_tests_properties("deck: noh post-shock density within 1.5 % with variable h,
   PROPERTIES FIXTURES_REQUIRED "noh_variable;noh_constant")
 
 # decks/sedov.lua at 50 x 50 particles (2 s): xi0 and the exact radius
-# against tools/exact (check_sedov.py), and the shock radius. Measured: +2.5 %
-# with variable h (-2.3 % at n = 100), -7.5 % with constant h (-16 % at
+# against tools/exact (check_sedov.py), and the shock radius. Measured: +2.4 %
+# with variable h (-1.8 % at n = 100), -7.5 % with constant h (-16 % at
 # n = 100: the constant h, sized for the ambient gas, is far too small for
 # the rarefied interior and too large for the shell).
 set(SEDOV_OUT ${CMAKE_BINARY_DIR}/test-out/sedov)
