@@ -79,6 +79,7 @@ class ContinuityPass final : public Pass<D> {
     std::string t = Volume ? "d rho/dt (continuity, volume form rho_i sum (m_j/rho_j) v_ij . grad W)"
                            : "d rho/dt (continuity)";
     if (Strength) t += ", velocity gradient L";
+    if (VariableH) t += ", grad-h terms of the variable h (kept apart as drho_h)";
     if (contact_) t += ", compression-only contact (bodies released when the force between them turns tensile)";
     return t;
   }

@@ -72,3 +72,14 @@ add_test(NAME "deck: sedov shock radius within 3.5 % with variable h (coarse), c
     "abs(V.shock_radius_err) < 0.5 * abs(C.shock_radius_err)" "V.particles == 2500")
 set_tests_properties("deck: sedov shock radius within 3.5 % with variable h (coarse), closer than with constant h"
   PROPERTIES FIXTURES_REQUIRED "sedov_variable;sedov_constant")
+
+# --dry-run names what variable h adds: the smoothing-length pass and the
+# continuity equation's grad-h terms; constant h lists neither.
+add_test(NAME "deck: noh --dry-run lists the smoothing-length pass and the grad-h terms"
+  COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/noh.lua --dry-run --out ${NOH_OUT}/dry)
+set_tests_properties("deck: noh --dry-run lists the smoothing-length pass and the grad-h terms" PROPERTIES
+  PASS_REGULAR_EXPRESSION "smoothing_length: variable h.*\n(.*\n)*.*continuity: .*grad-h terms")
+add_test(NAME "deck: noh --dry-run with constant h lists no smoothing-length pass"
+  COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/noh.lua smoothing=constant --dry-run --out ${NOH_OUT}/dry_constant)
+set_tests_properties("deck: noh --dry-run with constant h lists no smoothing-length pass" PROPERTIES
+  FAIL_REGULAR_EXPRESSION "smoothing_length;grad-h" PASS_REGULAR_EXPRESSION "\\] continuity")
