@@ -19,6 +19,7 @@ SceneEffects scene_effects(const SceneSpec& scene, int dim) {
   if (fs.av_switch && !(scene.viscosity.alpha > 0))
     throw SceneError("switch", "an AV switch scales alpha (and beta with it): it needs viscosity alpha > 0");
   out.leapfrog = scene.integrator == IntegratorKind::Leapfrog;
+  fs.variable_h = scene.smoothing == Smoothing::Variable;
   fs.work_velocity = fs.viscosity && out.leapfrog;
   if (fs.artificial_stress && !fs.strength)
     throw SceneError("artificial_stress", "artificial stress acts on the stress tensor: it needs a material with strength");
@@ -72,6 +73,8 @@ SceneEffects scene_effects(const SceneSpec& scene, int dim) {
   out.pair.xsph = fs.xsph && out.leapfrog;
   out.continuity = out.pair;
   out.continuity.volume = scene.volume_continuity;
+  // Only continuity reads h's rate (its grad-h term); the other passes take h as it is.
+  out.continuity.variable_h = fs.variable_h;
   if (fs.correction == false && scene.correction.kind != CorrectionKind::Off)
     out.notes.push_back("correction requested but viscosity is off: there is no AV to correct, no correction pass");
   if (out.multibody && !out.contact)
