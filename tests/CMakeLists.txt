@@ -6,12 +6,19 @@ file(GLOB SPHLUA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*
 add_executable(unit_tests ${SPHLUA_UNIT_TESTS})
 target_link_libraries(unit_tests PRIVATE sphlua_engine hdf5::hdf5 Catch2::Catch2)
 catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" LABELS fast)
+# Catch2's single header and Eigen are most of each test file's compile
+# time: parsed once per target. main.cpp defines CATCH_CONFIG_MAIN before
+# its include, so it compiles without the precompiled header.
+target_precompile_headers(unit_tests PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/unit/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lua/main.cpp
+  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 # Lua-layer tests (binding, option checking, decks end to end).
 file(GLOB SPHLUA_LUA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/*.cpp)
 if(SPHLUA_LUA_TESTS)
   add_executable(lua_tests ${SPHLUA_LUA_TESTS})
   target_link_libraries(lua_tests PRIVATE sphlua_lua Catch2::Catch2)
+  target_precompile_headers(lua_tests PRIVATE <catch2/catch.hpp>)
   target_compile_definitions(lua_tests PRIVATE
     SPHLUA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPHLUA_EXE="$<TARGET_FILE:sphlua>")
   catch_discover_tests(lua_tests TEST_PREFIX "lua: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" LABELS fast)
