@@ -5,12 +5,12 @@ point outside the repository.
   check_tree.py SOURCE_DIR
 
 Reads every text file `git ls-files` lists and reports, as FILE:LINE: WHAT,
-  - work-log words: a numbered "session", "the lead", "helper(s)", a numbered
-    "issue";
+  - work-log words (WORDS below: how the work was divided and numbered);
   - a path into a shared folder outside the tree;
-  - formulation.md, benchmarks.md or architecture.md named other than as a
-    path under docs/, and any docs/NAME.md that is not in the tree.
-This file itself, which must name what it looks for, is not read.
+  - a design document named other than as a path under docs/ (DOC_NAME),
+    and any docs/NAME.md that is not in the tree.
+The patterns are written in fragments, so that no line of this file spells
+what it looks for; the file itself is not read either.
 Exit 0 when nothing is found, 1 otherwise (77: not a git checkout, skipped)."""
 import os
 import re
@@ -19,13 +19,13 @@ import sys
 
 SELF = "tests/docs/check_tree.py"
 WORDS = [
-    (re.compile(r"\bsess" r"ions?\s+\d+", re.I), "work-log word (numbered session)"),
-    (re.compile(r"\bthe\s+le" r"ad\b", re.I), "work-log word (the lead)"),
-    (re.compile(r"\bhel" r"pers?\b", re.I), "work-log word (helper)"),
-    (re.compile(r"\biss" r"ue\s+#?\d+", re.I), "issue number"),
+    (re.compile(r"\bsess" r"ions?\s+\d+", re.I), "work-log word (a numbered sitting)"),
+    (re.compile(r"\bthe\s+le" r"ad\b", re.I), "work-log word (a role)"),
+    (re.compile(r"\bhel" r"pers?\b", re.I), "work-log word (a role)"),
+    (re.compile(r"\biss" r"ue\s+#?\d+", re.I), "work-log word (a tracker number)"),
     (re.compile(r"/work/" r"shared|\.\./" r"shared\b|\bshared/(docs|seed)\b"), "path outside the repository"),
 ]
-DOC_NAME = re.compile(r"(?<![\w.-])((?:[\w./-]*/)?)(formulation|benchmarks|architecture)\.md")
+DOC_NAME = re.compile(r"(?<![\w.-])((?:[\w./-]*/)?)(formulation|bench" r"marks|archi" r"tecture)\.md")
 DOCS_PATH = re.compile(r"(?<![\w.-])((?:\.\./)*docs/)([\w-]+\.md)")
 
 
