@@ -13,13 +13,11 @@ OUT/table.md and OUT/runs.csv; runs live in OUT/runs/<name>/ (a run with a
 summary.json is not run again; only summary.json is kept in git)."""
 import argparse
 import csv
-import json
-import math
 import os
-import subprocess
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
+
+import sphlua_run
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DECK = "decks/noh.lua"  # run from ROOT: summary.json names the deck relative to the tree
@@ -37,27 +35,6 @@ VARIANTS = [
 ]
 
 
-def run(exe, out, label, params, n, extra):
-    args = [f"n={n}", *params, *extra]
-    name = "_".join(a.replace("=", "-") for a in args)
-    d = os.path.join(out, "runs", name)
-    summary = os.path.join(d, "summary.json")
-    if not os.path.exists(summary):
-        t0 = time.time()
-        subprocess.run([exe, DECK, *args, "snapshots=1", "--out", d], capture_output=True, text=True, cwd=ROOT)
-        print(f"  {name}: {time.time() - t0:.1f} s", flush=True)
-    with open(summary) as f:
-        s = json.load(f)
-    row = {"variant": label, "n": n, "ok": s.get("status") == "ok", "command": "sphlua decks/noh.lua " + " ".join(args)}
-    if row["ok"]:
-        m = s["metrics"]
-        row.update({k: m[k] for k in ("rho_post_err", "shock_position_err", "l1_rho_rel", "l1_u", "l1_p")})
-        row["steps"], row["wall_s"] = s["steps"], s["wall_time_s"]
-    else:
-        row["error"] = s.get("error", "failed")
-    return row
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "sphlua"))
@@ -67,15 +44,7 @@ def main(argv=None):
     a, extra = ap.parse_known_args(argv)
     a.exe, a.out = os.path.abspath(a.exe), os.path.abspath(a.out)  # the runs start in ROOT
     ns = [int(x) for x in a.n.split(",")]
-    jobs = [(label, params, n) for label, params in VARIANTS for n in ns]
-    os.makedirs(a.out, exist_ok=True)
-    with ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        rows = list(pool.map(lambda j: run(a.exe, a.out, *j, extra), jobs))
-    # observed order of the L1 density error between successive resolutions
-    for label, _ in VARIANTS:
-        mine = [r for r in rows if r["variant"] == label and r["ok"]]
-        for lo, hi in zip(mine, mine[1:]):
-            hi["order"] = math.log(lo["l1_rho_rel"] / hi["l1_rho_rel"]) / math.log(hi["n"] / lo["n"])
+    rows = sphlua_run.resolution_study(a.exe, DECK, a.out, VARIANTS, ns, ("rho_post_err", "shock_position_err", "l1_rho_rel", "l1_u", "l1_p"), extra, a.jobs)
     cols = ["variant", "n", "ok", "rho_post_err", "shock_position_err", "l1_rho_rel", "l1_u", "l1_p", "order",
             "steps", "wall_s", "command"]
     with open(os.path.join(a.out, "runs.csv"), "w", newline="") as f:

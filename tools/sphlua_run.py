@@ -104,3 +104,42 @@ def read_series(path, name):
                 t.append(float(row["t"]))
                 v.append(float(row["value"]))
     return t, v
+
+
+def resolution_study(exe, deck, out, variants, ns, metrics, extra=(), jobs=2):
+    """Runs `deck n=N <variant params> snapshots=1` for every (label, params)
+    of `variants` and every N of `ns` under out/runs/ (a run whose
+    summary.json exists is not run again), and returns one row per run:
+    variant, n, ok, command, the `metrics`, steps, wall_s, and `order`, the
+    observed convergence order of l1_rho_rel from the previous resolution."""
+    import math
+    import time
+    from concurrent.futures import ThreadPoolExecutor
+
+    def one(job):
+        label, params, n = job
+        args = [f"n={n}", *params, *extra]
+        name = "_".join(a.replace("=", "-") for a in args)
+        d = os.path.join(out, "runs", name)
+        if read_summary(d) is None:
+            t0 = time.time()
+            run_deck(exe, deck, out=d, extra=[*args, "snapshots=1"], check=False)
+            print(f"  {name}: {time.time() - t0:.1f} s", flush=True)
+        s = read_summary(d) or {"error": "no summary"}
+        row = {"variant": label, "n": n, "ok": s.get("status") == "ok",
+               "command": f"sphlua {os.path.relpath(os.path.join(ROOT, deck), ROOT)} " + " ".join(args)}
+        if row["ok"]:
+            row.update({k: s["metrics"][k] for k in metrics})
+            row["steps"], row["wall_s"] = s["steps"], s["wall_time_s"]
+        else:
+            row["error"] = s.get("error", "failed")
+        return row
+
+    os.makedirs(out, exist_ok=True)
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        rows = list(pool.map(one, [(label, params, n) for label, params in variants for n in ns]))
+    for label, _ in variants:
+        mine = [r for r in rows if r["variant"] == label and r["ok"]]
+        for lo, hi in zip(mine, mine[1:]):
+            hi["order"] = math.log(lo["l1_rho_rel"] / hi["l1_rho_rel"]) / math.log(hi["n"] / lo["n"])
+    return rows
