@@ -21,9 +21,21 @@ option(SPHLUA_PYTHON "Build the Python module (import sphlua; needs pybind11)" O
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 reports false positives inside Eigen's fixed-size expression
-  # templates (maybe-uninitialized, dangling-pointer on temporaries).
-  add_compile_options(-Wno-maybe-uninitialized -Wno-dangling-pointer)
+  # templates (maybe-uninitialized, dangling-pointer on temporaries), and
+  # inside libstdc++'s own std::string concatenation at -O3 (restrict,
+  # stringop-overflow, array-bounds: sizes near 2^63 on a path the length
+  # check excludes).
+  add_compile_options(-Wno-maybe-uninitialized -Wno-dangling-pointer -Wno-restrict -Wno-stringop-overflow -Wno-array-bounds)
 endif()
+# Code whose speed does not matter (the command line, the test harness, the
+# Python wrapper: the engine's work is in the libraries) builds at -O1,
+# which compiles in about two thirds of the time of -O3.
+function(sphlua_optimise_lightly target)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+  endif()
+endfunction()
+
 if(SPHLUA_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -63,10 +63,15 @@ add_library(sphlua_engine ${SPHLUA_ENGINE_SOURCES})  # shared or static: BUILD_S
 target_link_libraries(sphlua_engine
   PUBLIC sphlua_engine_usage
   PRIVATE hdf5::hdf5 nlohmann_json::nlohmann_json fmt::fmt)
+# The headers nearly every engine file parses (the standard library, Eigen),
+# parsed once per target instead of once per file.
+set(SPHLUA_ENGINE_PCH <Eigen/Core> <algorithm> <cmath> <functional> <map> <memory> <optional> <string> <vector>)
+target_precompile_headers(sphlua_engine PRIVATE ${SPHLUA_ENGINE_PCH})
 foreach(dim 1 2 3)
   add_library(sphlua_engine_${dim}d OBJECT ${SPHLUA_PER_DIMENSION_SOURCES})
   target_compile_definitions(sphlua_engine_${dim}d PRIVATE SPHLUA_DIM=${dim})
   target_link_libraries(sphlua_engine_${dim}d PRIVATE sphlua_engine_usage)
+  target_precompile_headers(sphlua_engine_${dim}d PRIVATE ${SPHLUA_ENGINE_PCH})
   target_sources(sphlua_engine PRIVATE $<TARGET_OBJECTS:sphlua_engine_${dim}d>)
 endforeach()
 

@@ -34,6 +34,10 @@ add_library(sphlua_lua
   summary.cpp)
 # include/: the public headers (sphlua/deck.hpp, sphlua/lua_state.hpp), installed as they are.
 target_include_directories(sphlua_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Lua's, fmt's, Eigen's and the standard library's headers, which every
+# binding parses, parsed once for the library.
+target_precompile_headers(sphlua_lua PRIVATE <lua.hpp> <fmt/format.h> <Eigen/Core>
+  <filesystem> <functional> <map> <memory> <optional> <string> <vector>)
 # PUBLIC: the tests link only sphlua_lua and use the engine API, Lua and json.
 target_link_libraries(sphlua_lua
   PUBLIC sphlua_engine PkgConfig::LUA nlohmann_json::nlohmann_json
@@ -42,6 +46,7 @@ target_link_libraries(sphlua_lua
 # The executable is a host like any other: the public API and the libraries.
 add_executable(sphlua main.cpp)
 target_link_libraries(sphlua PRIVATE sphlua_lua CLI11::CLI11)
+sphlua_optimise_lightly(sphlua)
 set_target_properties(sphlua PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # sphlua.so: require "sphlua" from a stock Lua interpreter. One Lua runs in

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <system_error>
 
+#include <nlohmann/json.hpp>
 #include <sphlua/deck.hpp>
 
 #include "deck_runner.hpp"

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 
 #include "parallel/threads.hpp"

@@ -4,7 +4,8 @@
 #include <filesystem>
 #include <iosfwd>
 
-#include <nlohmann/json.hpp>
+// The declaration only: the files that build or print JSON include json.hpp.
+#include <nlohmann/json_fwd.hpp>
 
 #include "deck.hpp"
 

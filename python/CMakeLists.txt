@@ -17,6 +17,7 @@ endif()
 # NO_EXTRAS: no link-time optimisation (minutes of build for a thin wrapper).
 pybind11_add_module(sphlua_python MODULE NO_EXTRAS sphlua_python.cpp)
 target_link_libraries(sphlua_python PRIVATE sphlua_lua)
+sphlua_optimise_lightly(sphlua_python)
 set_target_properties(sphlua_python PROPERTIES OUTPUT_NAME sphlua LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 # Where `cmake --install` puts it, under the prefix (PYTHONPATH=<prefix>/<this>;
 # Debian's python3 reads /usr/local/lib/python3.N/dist-packages by itself).

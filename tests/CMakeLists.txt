@@ -1,24 +1,28 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
+# Catch2's runner, shared by both test executables.
+add_library(catch_main OBJECT catch_main.cpp)
+target_link_libraries(catch_main PUBLIC Catch2::Catch2)
+sphlua_optimise_lightly(catch_main)
+
 # Engine unit and physics tests: Catch2, one ctest entry per TEST_CASE.
 file(GLOB SPHLUA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unit_tests ${SPHLUA_UNIT_TESTS})
-target_link_libraries(unit_tests PRIVATE sphlua_engine hdf5::hdf5 Catch2::Catch2)
+target_link_libraries(unit_tests PRIVATE sphlua_engine hdf5::hdf5 catch_main)
 catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" LABELS fast)
 # Catch2's single header and Eigen are most of each test file's compile
-# time: parsed once per target. main.cpp defines CATCH_CONFIG_MAIN before
-# its include, so it compiles without the precompiled header.
+# time: parsed once per target.
 target_precompile_headers(unit_tests PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/unit/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lua/main.cpp
-  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 # Lua-layer tests (binding, option checking, decks end to end).
 file(GLOB SPHLUA_LUA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/*.cpp)
 if(SPHLUA_LUA_TESTS)
   add_executable(lua_tests ${SPHLUA_LUA_TESTS})
-  target_link_libraries(lua_tests PRIVATE sphlua_lua Catch2::Catch2)
-  target_precompile_headers(lua_tests PRIVATE <catch2/catch.hpp>)
+  target_link_libraries(lua_tests PRIVATE sphlua_lua catch_main)
+  # The Lua-layer tests drive the libraries; their own code is light.
+  sphlua_optimise_lightly(lua_tests)
+  target_precompile_headers(lua_tests PRIVATE <catch2/catch.hpp> <nlohmann/json.hpp> <lua.hpp> <Eigen/Core> <filesystem> <string> <vector>)
   target_compile_definitions(lua_tests PRIVATE
     SPHLUA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPHLUA_EXE="$<TARGET_FILE:sphlua>")
   catch_discover_tests(lua_tests TEST_PREFIX "lua: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" LABELS fast)

@@ -57,8 +57,8 @@ std::vector<FieldDescription> field_catalogue() {
       d.name = name;
       d.scalars = {name};
     }
-    for (const auto& name : d.scalars)
-      if (in_default_snapshot(name)) d.in_snapshots.push_back(name);
+    for (const auto& scalar : d.scalars)
+      if (in_default_snapshot(scalar)) d.in_snapshots.push_back(scalar);
     out.push_back(std::move(d));
   }
   return out;

@@ -1,6 +1,8 @@
 // Fixed-size linear algebra per compile-time dimension.
 #pragma once
-#include <Eigen/Dense>
+// Core only: the few files that invert or diagonalise include LU or
+// Eigenvalues themselves, and every other unit is spared parsing the rest of Dense.
+#include <Eigen/Core>
 #include <cstdint>
 
 namespace sphlua {

@@ -23,34 +23,44 @@ const std::string& ModelParams::word(const std::string& key) const {
   return it->second;
 }
 
+namespace {
+ParamSpec named(const char* key, const char* units, const char* meaning) {
+  ParamSpec s;
+  s.key = key;
+  s.units = units;
+  s.meaning = meaning;
+  return s;
+}
+}  // namespace
+
 ParamSpec positive(const char* key, const char* units, const char* meaning, std::optional<double> fallback) {
-  ParamSpec s{key, units, meaning};
+  ParamSpec s = named(key, units, meaning);
   s.lo = 0;
   s.lo_open = true;
   s.fallback = fallback;
   return s;
 }
 ParamSpec non_negative(const char* key, const char* units, const char* meaning, std::optional<double> fallback) {
-  ParamSpec s{key, units, meaning};
+  ParamSpec s = named(key, units, meaning);
   s.lo = 0;
   s.fallback = fallback;
   return s;
 }
 ParamSpec above(double lo, const char* key, const char* units, const char* meaning, std::optional<double> fallback) {
-  ParamSpec s{key, units, meaning};
+  ParamSpec s = named(key, units, meaning);
   s.lo = lo;
   s.lo_open = true;
   s.fallback = fallback;
   return s;
 }
 ParamSpec at_least(double lo, const char* key, const char* units, const char* meaning, std::optional<double> fallback) {
-  ParamSpec s{key, units, meaning};
+  ParamSpec s = named(key, units, meaning);
   s.lo = lo;
   s.fallback = fallback;
   return s;
 }
 ParamSpec one_of(const char* key, const char* meaning, std::vector<const char*> words) {
-  ParamSpec s{key, "-", meaning};
+  ParamSpec s = named(key, "-", meaning);
   s.words = std::move(words);
   return s;
 }

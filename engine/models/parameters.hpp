@@ -24,9 +24,9 @@ struct ModelParams {
 };
 
 struct ParamSpec {
-  const char* key;
-  const char* units;
-  const char* meaning;
+  const char* key = "";
+  const char* units = "";
+  const char* meaning = "";
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
   bool lo_open = false, hi_open = false;  // > lo instead of >= lo; < hi instead of <= hi

@@ -50,7 +50,12 @@ struct FieldSet {
 
 // When a ghost takes a field from its source (the `ghost` column).
 enum class GhostSync { None, Position, Velocity, Made, State, Viscosity };
+// The enumerators are spelled as the storage types of the table's column
+// (FieldStorage::Real for a Real field), which -Wshadow reports as shadowing.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wshadow"
 enum class FieldStorage { Real, Vec, Mat, Mat3, Int, Byte };
+#pragma GCC diagnostic pop
 
 // One row of the field table, for code that lists or moves fields by name.
 struct FieldInfo {

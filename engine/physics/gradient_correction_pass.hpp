@@ -17,6 +17,7 @@
 // exceeds 100; the count of such particles is kept (fallbacks()).
 // Reads: x, m, rho, pairs, (active), L. Writes: L.
 #pragma once
+#include <Eigen/LU>  // determinant() and inverse() of the D x D moment matrix
 #include <vector>
 
 #include "parallel/pair_loop.hpp"

@@ -3,6 +3,7 @@
 // and, through the engine, the Jaumann solution of homogeneous simple shear.
 #include <catch2/catch.hpp>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
