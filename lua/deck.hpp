@@ -39,6 +39,9 @@ struct DeckConfig {
   // (the memory bound then defaults to a share of the machine's memory).
   double max_particles = 0;                                 // --max-particles
   double max_memory_mb = 0;                                 // --max-memory
+  // How the host spells the two bounds, for the refusal messages.
+  std::string particles_spelling = "--max-particles N";
+  std::string memory_spelling = "--max-memory MB";
   bool stop_at_params = false;  // stop right after sph.params (--list-params): nothing else of the deck runs
   // What a host adds (Deck::function, Deck::on_step): sph.host.<name>, and
   // hooks installed on every simulation after the deck's own.

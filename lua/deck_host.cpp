@@ -186,6 +186,8 @@ DeckResult Deck::run() const {
   cfg.restart = restart_;
   cfg.max_particles = max_particles_;
   cfg.max_memory_mb = max_memory_mb_;
+  cfg.particles_spelling = particles_spelling_;
+  cfg.memory_spelling = memory_spelling_;
   cfg.functions = functions_;
   cfg.hooks = hooks_;
   if (sandbox_) {

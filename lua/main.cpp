@@ -84,7 +84,8 @@ int run(const Arguments& args) {
   sphlua::Deck deck(args.deck);
   deck.arguments(args.assignments).output(out_dir.string()).dry_run(args.dry_run).progress(args.progress);
   deck.parameters_only(args.list_params);
-  deck.steps(args.steps).restart(args.restart).max_particles(args.max_particles).max_memory(args.max_memory_mb);
+  deck.steps(args.steps).restart(args.restart).max_particles(args.max_particles).max_memory(args.max_memory_mb)
+      .bound_spelling("--max-particles N", "--max-memory MB");
   if (args.sandbox.enabled) deck.sandbox(args.sandbox.limits);
 
   if (!fs::exists(args.deck)) {

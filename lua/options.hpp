@@ -12,6 +12,7 @@
 
 #include <lua.hpp>
 
+#include "api/option_words.hpp"
 #include "api/scene.hpp"
 #include "errors.hpp"
 
@@ -64,6 +65,19 @@ class OptionReader {
     for (const auto& [name, value] : options) {
       if (*s == name) return value;
       names.emplace_back(name);
+    }
+    fail_choice(key, *s, names);
+  }
+
+  // An enumeration by the engine's own word table (api/option_words.hpp).
+  template <class E, std::size_t N>
+  std::optional<E> choice(const char* key, const OptionWord<E> (&words)[N]) {
+    const auto s = string(key);
+    if (!s) return std::nullopt;
+    std::vector<std::string> names;
+    for (const auto& w : words) {
+      if (*s == w.word) return w.value;
+      names.emplace_back(w.word);
     }
     fail_choice(key, *s, names);
   }

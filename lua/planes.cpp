@@ -44,7 +44,7 @@ int sim_plane(lua_State* L) {
                                               {"free-slip", Kind::LegacyFree},
                                               {"no-slip", Kind::LegacyNoSlip}})
                         .value_or(Kind::Wall);
-  const auto slip = opt.choice<PlaneSlip>("slip", {{"free-slip", PlaneSlip::Free}, {"no-slip", PlaneSlip::NoSlip}});
+  const auto slip = opt.choice("slip", kPlaneSlipWords);
   switch (kind) {
     case Kind::Wall: plane.kind = PlaneKind::Wall; break;
     case Kind::Bonded: plane.kind = PlaneKind::Bonded; break;

@@ -59,14 +59,16 @@ void check_body_bounds(DeckContext& ctx, const SimState& sim, const std::string&
       others ? fmt::format(", {:.3g} with the deck's other bodies", particles) : std::string());
   const DeckConfig& cfg = ctx.config;
   if (cfg.max_particles > 0 && !(particles <= cfg.max_particles))
-    throw OptionError(fmt::format("{}: above the bound of {:.3g} particles (--max-particles). Coarsen dx, or raise the "
-                                  "bound with --max-particles N",
-                                  what, cfg.max_particles));
+    throw OptionError(fmt::format("{}: above the bound of {:.3g} particles ({}). Coarsen dx, or raise the bound with {}",
+                                  what, cfg.max_particles, cfg.particles_spelling, cfg.particles_spelling));
   double bound = 0;
   std::string whose;
   if (cfg.max_memory_mb > 0) {
     bound = cfg.max_memory_mb * 1e6;
-    whose = "--max-memory " + fmt::format("{:g}", cfg.max_memory_mb);
+    // The host's own spelling with the value in it: "--max-memory 1", "Deck::max_memory(1)".
+    whose = cfg.memory_spelling;
+    const auto at = whose.rfind("MB");
+    if (at != std::string::npos) whose.replace(at, 2, fmt::format("{:g}", cfg.max_memory_mb));
   } else if (cfg.max_particles <= 0) {
     const double machine = machine_memory_bytes();
     bound = machine > 0 ? kMemoryShare * machine : 0.0;
@@ -74,9 +76,9 @@ void check_body_bounds(DeckContext& ctx, const SimState& sim, const std::string&
   }
   if (bound > 0 && !(bytes <= bound))
     throw OptionError(fmt::format("{}, for which the engine needs about {} ({} per particle in {}-D): above the memory "
-                                  "bound of {} ({}). Coarsen dx, or raise the bound with --max-memory MB (or give "
-                                  "--max-particles N)",
-                                  what, bytes_text(bytes), bytes_text(per_particle), dim, bytes_text(bound), whose));
+                                  "bound of {} ({}). Coarsen dx, or raise the bound with {} (or give {})",
+                                  what, bytes_text(bytes), bytes_text(per_particle), dim, bytes_text(bound), whose,
+                                  cfg.memory_spelling, cfg.particles_spelling));
   ctx.estimated_particles = particles;
   ctx.estimated_bytes = bytes;
 }

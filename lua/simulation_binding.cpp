@@ -62,10 +62,7 @@ void read_effects(OptionReader& opt, SceneSpec& sc) {
     sc.viscosity.alpha = t.number("alpha", sc.viscosity.alpha, Range::non_negative());
     sc.viscosity.beta = t.number("beta", sc.viscosity.beta, Range::non_negative());
     sc.viscosity.eta = t.number("eta", sc.viscosity.eta, Range::positive());
-    sc.viscosity.av_switch = t.choice<AvSwitch>("switch", {{"none", AvSwitch::None},
-                                                           {"morris-monaghan", AvSwitch::MorrisMonaghan},
-                                                           {"balsara", AvSwitch::Balsara},
-                                                           {"shock", AvSwitch::Shock}})
+    sc.viscosity.av_switch = t.choice("switch", kAvSwitchWords)
                                  .value_or(AvSwitch::None);
     sc.viscosity.alpha_min = t.number("alpha_min", sc.viscosity.alpha_min, Range::non_negative());
     sc.viscosity.decay = t.number("decay", sc.viscosity.decay, Range::positive());
@@ -81,21 +78,17 @@ void read_effects(OptionReader& opt, SceneSpec& sc) {
 }
 
 void read_correction(OptionReader& opt, CorrectionSpec& c) {
-  const std::initializer_list<std::pair<const char*, CorrectionKind>> kinds = {{"off", CorrectionKind::Off},
-                                                                               {"shaw-reid", CorrectionKind::ShawReid}};
   switch (opt.type("correction")) {
     case LUA_TNIL: return;
-    case LUA_TSTRING: c.kind = *opt.choice<CorrectionKind>("correction", kinds); return;
+    case LUA_TSTRING: c.kind = *opt.choice("correction", kCorrectionWords); return;
     case LUA_TTABLE: {
       OptionReader t = opt.table("correction");
-      const auto kind = t.choice<CorrectionKind>("kind", kinds);
+      const auto kind = t.choice("kind", kCorrectionWords);
       if (!kind) throw OptionError("missing required " + t.name("kind") + " ('off' or 'shaw-reid')");
       c.kind = *kind;
       if (c.kind == CorrectionKind::ShawReid) {
         c.lambda = t.number("lambda", c.lambda, Range::positive());
-        c.form = t.choice<CorrectionForm>("form", {{"paper", CorrectionForm::Paper},
-                                                   {"shepard", CorrectionForm::Shepard},
-                                                   {"conservative", CorrectionForm::Conservative}})
+        c.form = t.choice("form", kCorrectionFormWords)
                      .value_or(c.form);
       }
       t.finish();
@@ -166,11 +159,9 @@ int simulation(lua_State* L) {
     opt.fail("name", "'" + sim->name + "' is already the name of the simulation at " + site_name(other->site) +
                          ": the name is the stem of the output files, and two simulations of one name would "
                          "overwrite each other's output (give each its own 'name')");
-  sc.kernel = opt.choice<KernelKind>("kernel", {{"cubic-spline", KernelKind::CubicSpline},
-                                                 {"wendland-c2", KernelKind::WendlandC2}})
+  sc.kernel = opt.choice("kernel", kKernelWords)
                   .value_or(sc.kernel);
-  sc.integrator = opt.choice<IntegratorKind>("integrator", {{"leapfrog", IntegratorKind::Leapfrog},
-                                                         {"predictor-corrector", IntegratorKind::PredictorCorrector}})
+  sc.integrator = opt.choice("integrator", kIntegratorWords)
                       .value_or(sc.integrator);
   sc.hdx = opt.number("hdx", sc.hdx, Range::positive());
   sc.cfl = opt.number("cfl", sc.cfl, Range::fraction());
@@ -182,14 +173,13 @@ int simulation(lua_State* L) {
   sc.gravity = opt.vector("gravity", sc.dim).value_or(sc.gravity);
   read_effects(opt, sc);
   read_correction(opt, sc.correction);
-  sc.contact = opt.choice<ContactMode>("contact", {{"compression-only", ContactMode::CompressionOnly},
-                                                   {"continuum", ContactMode::Continuum}})
+  sc.contact = opt.choice("contact", kContactWords)
                    .value_or(sc.contact);
   // The volume form suits neighbours of very different masses (docs/formulation.md 3).
   sc.volume_continuity = opt.choice<bool>("continuity", {{"mass", false}, {"volume", true}}).value_or(false);
   // The smoothing length: hdx x the body's spacing throughout, or following
   // the density (docs/smoothing.md).
-  sc.smoothing = opt.choice<Smoothing>("smoothing", {{"constant", Smoothing::Constant}, {"variable", Smoothing::Variable}})
+  sc.smoothing = opt.choice("smoothing", kSmoothingWords)
                      .value_or(sc.smoothing);
   // Randles-Libersky correction of the velocity gradient (needs strength; the engine checks).
   sc.gradient_correction = opt.boolean("gradient_correction").value_or(false);

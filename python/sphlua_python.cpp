@@ -157,7 +157,8 @@ py::dict run(const std::string& deck_path, const py::dict& params, const py::obj
                                        : sphlua::Deck::from_source(source.cast<std::string>(), deck_path);
   for (const auto& [name, value] : params) set_param(deck, py::str(name), value);
   if (!out.is_none()) deck.output(out.cast<std::string>());
-  deck.steps(steps).threads(threads).dry_run(dry_run).max_particles(max_particles).max_memory(max_memory);
+  deck.steps(steps).threads(threads).dry_run(dry_run).max_particles(max_particles).max_memory(max_memory)
+      .bound_spelling("max_particles=N", "max_memory=MB");
   if (sandbox) deck.sandbox();
   for (const auto& [name, f] : functions) deck.function(py::str(name), host_function(f.cast<py::function>()));
   if (!on_step.is_none()) {

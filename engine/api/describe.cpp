@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "api/option_words.hpp"
 #include "models/registry.hpp"
 
 namespace sphlua {
@@ -11,15 +12,15 @@ std::string describe_scene(const SceneDescription& d) {
   const FieldSet& fields = d.fields;
   std::ostringstream o;
   o << "scene: dim " << d.dim << ", " << d.particles << " particles, kernel "
-    << (scene.kernel == KernelKind::WendlandC2 ? "Wendland C2" : "cubic spline") << ", hdx " << scene.hdx << ", ";
+    << word_of(kKernelWords, scene.kernel) << ", hdx " << scene.hdx << ", ";
   if (fields.variable_h) o << "variable h (h^D rho constant per particle), ";
   if (scene.dt > 0) o << "fixed dt " << scene.dt;
   else o << "CFL " << scene.cfl;
   o << ", t_end " << scene.t_end << "\n";
   if (d.dim == 2) o << "2-D: " << (fields.plane_stress ? "plane stress (sigma_zz = 0, thickness tracked)" : "plane strain") << "\n";
-  o << "integrator: " << (scene.integrator == IntegratorKind::Leapfrog
-                              ? "leapfrog (kick-drift-kick, 1 force evaluation per step)"
-                              : "predictor-corrector (midpoint, 2 force evaluations per step)") << "\n";
+  o << "integrator: " << word_of(kIntegratorWords, scene.integrator)
+    << (scene.integrator == IntegratorKind::Leapfrog ? " (kick-drift-kick, 1 force evaluation per step)"
+                                                     : " (midpoint, 2 force evaluations per step)") << "\n";
   o << "bodies:\n";
   for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
     const auto& body = scene.bodies[b];
@@ -39,11 +40,12 @@ std::string describe_scene(const SceneDescription& d) {
   if (scene.viscosity.enabled) {
     o << "Monaghan, alpha " << scene.viscosity.alpha << ", beta " << scene.viscosity.beta << ", eta "
       << scene.viscosity.eta;
-    if (fields.av_switch && scene.viscosity.av_switch == AvSwitch::Balsara) o << ", Balsara switch";
-    else if (fields.av_switch && scene.viscosity.av_switch == AvSwitch::Shock)
-      o << ", shock switch (shock_xi " << scene.viscosity.shock_xi << ")";
-    else if (fields.av_switch)
-      o << ", Morris-Monaghan switch (alpha_min " << scene.viscosity.alpha_min << ", decay " << scene.viscosity.decay << ")";
+    if (fields.av_switch) {
+      o << ", switch " << word_of(kAvSwitchWords, scene.viscosity.av_switch);
+      if (scene.viscosity.av_switch == AvSwitch::Shock) o << " (shock_xi " << scene.viscosity.shock_xi << ")";
+      else if (scene.viscosity.av_switch == AvSwitch::MorrisMonaghan)
+        o << " (alpha_min " << scene.viscosity.alpha_min << ", decay " << scene.viscosity.decay << ")";
+    }
     o << "\n";
   } else {
     o << "off\n";
@@ -51,16 +53,18 @@ std::string describe_scene(const SceneDescription& d) {
   o << "correction: ";
   if (!fields.correction) o << "off\n";
   else o << "shaw-reid, form "
-         << (scene.correction.form == CorrectionForm::Paper ? "paper" : scene.correction.form == CorrectionForm::Shepard ? "shepard" : "conservative")
+         << word_of(kCorrectionFormWords, scene.correction.form)
          << ", lambda " << scene.correction.lambda << "\n";
   o << "contact: "
-    << (scene.contact == ContactMode::CompressionOnly ? "compression-only" : "continuum")
+    << word_of(kContactWords, scene.contact)
     << (scene.bodies.size() > 1 ? "" : " (one body: no inter-body pairs)") << "\n";
   for (const auto& pl : scene.planes) {
     o << "plane '" << pl.name << "': "
-      << (pl.kind == PlaneKind::Wall ? "wall (compression-only: pushes, never pulls)"
-          : pl.kind == PlaneKind::Bonded ? "bonded wall (holds tension)" : "symmetry plane")
-      << ", " << (pl.slip == PlaneSlip::NoSlip ? "no-slip" : "free-slip");
+      << word_of(kPlaneKindWords, pl.kind)
+      << (pl.kind == PlaneKind::Wall     ? " (compression-only: pushes, never pulls)"
+          : pl.kind == PlaneKind::Bonded ? " (holds tension)"
+                                         : " (the body's mirror image is its other half)")
+      << ", " << word_of(kPlaneSlipWords, pl.slip);
     if (pl.friction > 0) o << ", friction " << pl.friction;
     o << "\n";
   }

@@ -479,9 +479,9 @@ sim:run()
 )", [] { test::DeckOptions o; o.dry_run = true; return o; }());
   INFO(dry.message);
   CHECK_THAT(dry.out, Contains("plane 'floor': wall (compression-only: pushes, never pulls), no-slip"));
-  CHECK_THAT(dry.out, Contains("plane 'left': bonded wall (holds tension), free-slip"));
-  CHECK_THAT(dry.out, Contains("plane 'right': bonded wall (holds tension), no-slip"));
-  CHECK_THAT(dry.out, Contains("plane 'top': symmetry plane, free-slip"));
+  CHECK_THAT(dry.out, Contains("plane 'left': bonded (holds tension), free-slip"));
+  CHECK_THAT(dry.out, Contains("plane 'right': bonded (holds tension), no-slip"));
+  CHECK_THAT(dry.out, Contains("plane 'top': symmetry (the body's mirror image is its other half), free-slip"));
   CHECK_THAT(dry.out, Contains("compression-only walls"));
 }
 

@@ -174,11 +174,16 @@ TEST_CASE("the host's bounds refuse a deck's bodies before they are filled, as -
     FAIL("the second rod should have been refused");
   } catch (const sphlua::DeckOptionError& e) {
     CHECK_THAT(e.what(), Contains("body 'right'") && Contains("80 with the deck's other bodies") &&
-                             Contains("above the bound of 60 particles"));
+                             Contains("above the bound of 60 particles (Deck::max_particles(N))"));
     REQUIRE(e.partial());
     CHECK_FALSE(e.partial()->run_attempted);
   }
-  CHECK_THROWS_WITH(coarse_rods(10.0).max_memory(1e-3).run(), Contains("above the memory bound of"));
+  // The message names the host's way of raising the bound, not the executable's options.
+  CHECK_THROWS_WITH(coarse_rods(10.0).max_memory(1e-3).run(),
+                    Contains("above the memory bound of 1 kB (Deck::max_memory(0.001))") &&
+                        Contains("raise the bound with Deck::max_memory(MB)") && !Contains("--max"));
+  CHECK_THROWS_WITH(coarse_rods(10.0).max_memory(1e-3).bound_spelling("max_particles=N", "max_memory=MB").run(),
+                    Contains("(max_memory=0.001)") && Contains("raise the bound with max_memory=MB"));
   const sphlua::DeckResult r = coarse_rods(10.0).max_particles(80).max_memory(100).run();
   CHECK(r.stats->particles == 80);
 }

@@ -204,6 +204,14 @@ class Deck {
   // without either, the memory bound is half of the machine's memory.
   Deck& max_particles(double n) { max_particles_ = n; return *this; }
   Deck& max_memory(double megabytes) { max_memory_mb_ = megabytes; return *this; }
+  // How this host lets its user raise the bounds, as the refusal message
+  // should say it (default "Deck::max_particles(N)" and "Deck::max_memory(MB)";
+  // the executable says "--max-particles N" and "--max-memory MB").
+  Deck& bound_spelling(std::string particles, std::string memory) {
+    particles_spelling_ = std::move(particles);
+    memory_spelling_ = std::move(memory);
+    return *this;
+  }
 
   // sph.host.<name>(...) in the deck.
   Deck& function(const std::string& name, HostFunction f);
@@ -231,6 +239,8 @@ class Deck {
   std::string restart_;
   double max_particles_ = 0;
   double max_memory_mb_ = 0;
+  std::string particles_spelling_ = "Deck::max_particles(N)";
+  std::string memory_spelling_ = "Deck::max_memory(MB)";
   std::vector<std::pair<std::string, HostFunction>> functions_;
   std::vector<std::pair<long, StepHook>> hooks_;
 };
