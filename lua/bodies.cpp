@@ -115,7 +115,11 @@ int sim_body(lua_State* L) {
     sandbox->check_particles(sites, where(L) + "sim:body: body '" + body.name + "': ");
   }
   // Before the fill: a body too big for the machine is refused, not allocated.
-  const Vec3 anchor = origin ? *origin : shape.shape->bounds().lo;
+  // shells are centred on the origin, by default the centre of the shape's bounds
+  const Bounds bounds = shape.shape->bounds();
+  Vec3 centre{0, 0, 0};
+  for (int d = 0; d < dim; ++d) centre[d] = 0.5 * (bounds.lo[d] + bounds.hi[d]);
+  const Vec3 anchor = origin ? *origin : (lattice.kind == LatticeKind::Shells ? centre : bounds.lo);
   FillEstimate estimate = estimate_fill(*shape.shape, dim, body.dx, anchor);
   const double sites_per_cell = std::pow(body.dx, dim) / lattice_site_volume(lattice.kind, dim, body.dx);
   estimate.sites *= sites_per_cell;

@@ -10,8 +10,10 @@ namespace {
 
 LatticeKind kind_named(OptionReader& opt, const char* key, int dim) {
   if (dim == 2)
-    return *opt.choice<LatticeKind>(key, {{"square", LatticeKind::Cubic}, {"hexagonal", LatticeKind::Hexagonal}});
-  return *opt.choice<LatticeKind>(key, {{"cubic", LatticeKind::Cubic}, {"fcc", LatticeKind::Fcc}, {"hcp", LatticeKind::Hcp}});
+    return *opt.choice<LatticeKind>(key, {{"square", LatticeKind::Cubic}, {"hexagonal", LatticeKind::Hexagonal},
+                                          {"shells", LatticeKind::Shells}});
+  return *opt.choice<LatticeKind>(key, {{"cubic", LatticeKind::Cubic}, {"fcc", LatticeKind::Fcc}, {"hcp", LatticeKind::Hcp},
+                                        {"shells", LatticeKind::Shells}});
 }
 
 // 2-D: degrees, counter-clockwise. 3-D: { axis = {x, y, z}, angle = degrees }
@@ -64,7 +66,7 @@ LatticeSpec read_lattice(OptionReader& opt, int dim, double dx) {
   const int type = opt.type("lattice");
   if (type == LUA_TNIL) return spec;
   if (dim == 1) opt.fail("lattice", "does not apply in 1-D (the sites are dx apart along the segment)");
-  const char* kinds = dim == 2 ? "\"square\" or \"hexagonal\"" : "\"cubic\", \"fcc\" or \"hcp\"";
+  const char* kinds = dim == 2 ? "\"square\", \"hexagonal\" or \"shells\"" : "\"cubic\", \"fcc\", \"hcp\" or \"shells\"";
   if (type == LUA_TSTRING) {
     spec.kind = kind_named(opt, "lattice", dim);
     return spec;

@@ -9,6 +9,14 @@
 //              cube, 12 neighbours): site volume dx^3 / sqrt(2);
 //   hcp        3-D hexagonal close packing: hexagonal layers stacked ABAB
 //              along z, sqrt(2/3) dx apart (12 neighbours): dx^3 / sqrt(2).
+//   shells     2-D and 3-D, concentric circles (2-D) or spheres (3-D) about
+//              the origin, radii (k + 1/2) dx, each with the whole number of
+//              sites nearest to its length / dx (2 pi r / dx) or area / dx^2
+//              (4 pi r^2 / dx^2; a Fibonacci spiral, pole to pole): site
+//              volume about dx^D. A disc or sphere centred on the origin
+//              then has a round surface instead of the flat facets a grid
+//              cuts from it (the bottom row of a grid disc is a flat punch
+//              sqrt(8 R dx) wide where it meets a wall: docs/contact.md).
 // fcc and hcp are the two densest packings of equal spheres: the fcc lattice
 // has the cube's symmetry, hcp the hexagonal layers of the 2-D kind.
 //
@@ -29,6 +37,10 @@
 // contains them (tested at the nudged site, as the axis-aligned fill does).
 // A face of the shape's bounds through the origin thus has its first layer
 // at least 0.35 dx inside (0.43 dx hexagonal, 0.5 dx cubic) before rotation.
+// Shells: the sites of circle k at angles -90 + 360 i / N_k degrees (every
+// circle has a site straight below the origin, in the lattice frame); those
+// of sphere k at heights z_i = r (-1 + (2 i + 1) / N_k), azimuths i times the
+// golden angle; then rotated about the origin like the other kinds.
 #pragma once
 #include <array>
 #include <string>
@@ -40,7 +52,7 @@ namespace sphlua {
 
 class Shape;
 
-enum class LatticeKind { Cubic, Hexagonal, Fcc, Hcp };
+enum class LatticeKind { Cubic, Hexagonal, Fcc, Hcp, Shells };
 
 // Row-major 3 x 3 rotation matrix: world = R * lattice (not core/types.hpp's Mat3,
 // which is Eigen's: geometry stays free of Eigen).
@@ -65,7 +77,7 @@ Rotation rotation_axis_angle(const Vec3& axis, double degrees);
 Rotation rotation_xyz(double ax, double ay, double az);
 bool is_identity(const Rotation& r);
 
-// "cubic" | "hexagonal" | "fcc" | "hcp"; the deck's word for cubic in 2-D is "square".
+// "cubic" | "hexagonal" | "fcc" | "hcp" | "shells"; the deck's word for cubic in 2-D is "square".
 const char* lattice_kind_name(LatticeKind kind, int dim);
 bool lattice_kind_allowed(LatticeKind kind, int dim);
 double lattice_site_volume(LatticeKind kind, int dim, double dx);

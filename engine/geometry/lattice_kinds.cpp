@@ -31,6 +31,7 @@ struct Geometry {
       case LatticeKind::Hexagonal: return 0.5 + 0.5 * static_cast<double>(jp);
       case LatticeKind::Fcc: return 0.25 + 0.5 * static_cast<double>((jp + lp) % 2);
       case LatticeKind::Hcp: return 0.5 + 0.5 * static_cast<double>(jp) + 0.5 * static_cast<double>(lp);
+      case LatticeKind::Shells: return 0.5;  // not a grid: shell_fill
     }
     return 0.5;
   }
@@ -47,6 +48,7 @@ Geometry geometry(LatticeKind kind, double dx) {
     case LatticeKind::Hexagonal: return {dx, 0.5 * r3 * dx, dx, kind};
     case LatticeKind::Fcc: return {std::sqrt(2.0) * dx, dx / std::sqrt(2.0), dx / std::sqrt(2.0), kind};
     case LatticeKind::Hcp: return {dx, 0.5 * r3 * dx, std::sqrt(2.0 / 3.0) * dx, kind};
+    case LatticeKind::Shells: return {dx, dx, dx, kind};
   }
   return {dx, dx, dx, kind};
 }
@@ -60,6 +62,56 @@ Rotation multiply(const Rotation& a, const Rotation& b) {
       c[i][j] = s;
     }
   return c;
+}
+
+// Concentric circles or spheres about the origin (lattice.hpp), kept where
+// the shape contains them.
+std::vector<Vec3> shell_fill(const Shape& shape, int dim, double dx, const Rotation& R, const Vec3& origin) {
+  const Bounds b = shape.bounds();
+  double reach2 = 0;  // the farthest corner of the bounds from the origin
+  for (int corner = 0; corner < (1 << dim); ++corner) {
+    double r2 = 0;
+    for (int d = 0; d < dim; ++d) {
+      const double w = ((corner >> d) & 1 ? b.hi[d] : b.lo[d]) - origin[d];
+      r2 += w * w;
+    }
+    reach2 = std::max(reach2, r2);
+  }
+  const double reach = std::sqrt(reach2);
+  const long shells = static_cast<long>(std::ceil(reach / dx)) + 1;
+  double sites = 0;
+  for (long k = 0; k < shells; ++k) {
+    const double r = (static_cast<double>(k) + 0.5) * dx;
+    sites += dim == 2 ? 2 * kPi * r / dx : 4 * kPi * r * r / (dx * dx);
+  }
+  if (sites > kMaxSites)
+    throw std::invalid_argument("lattice_fill: dx = " + std::to_string(dx) +
+                                " gives more than 4e9 shell sites over the shape's bounds (check dx)");
+  const double golden = kPi * (3.0 - std::sqrt(5.0));
+  std::vector<Vec3> out;
+  Vec3 p{0, 0, 0}, q{0, 0, 0}, s{0, 0, 0};
+  for (long k = 0; k < shells; ++k) {
+    const double r = (static_cast<double>(k) + 0.5) * dx;
+    const long count = std::max(1L, std::lround(dim == 2 ? 2 * kPi * r / dx : 4 * kPi * r * r / (dx * dx)));
+    for (long i = 0; i < count; ++i) {
+      if (dim == 2) {
+        const double a = -0.5 * kPi + 2 * kPi * static_cast<double>(i) / static_cast<double>(count);
+        s = {r * std::cos(a), r * std::sin(a), 0};
+      } else {
+        const double z = -1 + (2 * static_cast<double>(i) + 1) / static_cast<double>(count);
+        const double rho = std::sqrt(std::max(0.0, 1 - z * z)), a = golden * static_cast<double>(i);
+        s = {r * rho * std::cos(a), r * rho * std::sin(a), r * z};
+      }
+      for (int d = 0; d < dim; ++d) {
+        double w = 0;
+        for (int c = 0; c < dim; ++c) w += R[d][c] * s[c];
+        p[d] = origin[d] + w;
+        q[d] = nudged(p[d], dx);
+      }
+      if (shape.contains(q)) out.push_back(p);
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -120,6 +172,7 @@ const char* lattice_kind_name(LatticeKind kind, int dim) {
     case LatticeKind::Hexagonal: return "hexagonal";
     case LatticeKind::Fcc: return "fcc";
     case LatticeKind::Hcp: return "hcp";
+    case LatticeKind::Shells: return "shells";
   }
   return "cubic";
 }
@@ -130,6 +183,7 @@ bool lattice_kind_allowed(LatticeKind kind, int dim) {
     case LatticeKind::Hexagonal: return dim == 2;
     case LatticeKind::Fcc:
     case LatticeKind::Hcp: return dim == 3;
+    case LatticeKind::Shells: return dim == 2 || dim == 3;
   }
   return false;
 }
@@ -160,6 +214,7 @@ std::vector<Vec3> lattice_fill(const Shape& shape, int dim, const LatticeSpec& l
   const Rotation& R = lattice.rotation;
   if (dim == 2 && (R[0][2] != 0 || R[1][2] != 0 || R[2][0] != 0 || R[2][1] != 0))
     throw std::invalid_argument("lattice_fill: a 2-D rotation must stay in the x-y plane");
+  if (lattice.kind == LatticeKind::Shells) return shell_fill(shape, dim, dx, R, origin);
 
   // The shape's bounds in the lattice frame: R^T (corner - origin) over the corners.
   const Bounds b = shape.bounds();

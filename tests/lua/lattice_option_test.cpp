@@ -77,11 +77,62 @@ TEST_CASE("a hexagonal or rotated body has the shape's mass and h of its number 
   }
 }
 
+// A disc (2-D) or sphere (3-D) of radius 10 dx centred at (0.02, 0.03[, 0.01]),
+// of `lattice`: count, mass, and the extremes of its sites' distance from the
+// centre and of their height.
+std::string round_body(const std::string& lattice, int dim) {
+  const std::string shape = dim == 2 ? "sph.disc{ center = { 0.02, 0.03 }, radius = 0.01 }"
+                                     : "sph.sphere{ center = { 0.02, 0.03, 0.01 }, radius = 0.01 }";
+  return "local al = sph.material{ name = 'al', rho0 = 2700, eos = { kind = 'linear', K = 70e9 } }\n"
+         "local sim = sph.simulation{ dim = " + std::to_string(dim) + ", max_steps = 1, hdx = 1.3 }\n"
+         "local b = sim:body{ name = 'b', material = al, dx = 0.001, shape = " + shape + ", " + lattice + " }\n" + R"(
+sim:run()
+local s = sim:state()
+local c, axes = { 0.02, 0.03, 0.01 }, { "x", "y", "z" }
+local X = {}
+for d = 1, )" + std::to_string(dim) + R"( do X[d] = s:values(axes[d]) end
+local rmin, rmax, low = math.huge, 0, math.huge
+for i = 1, #X[1] do
+  local r2 = 0
+  for d = 1, #X do r2 = r2 + (X[d][i] - c[d]) ^ 2 end
+  rmin, rmax = math.min(rmin, math.sqrt(r2)), math.max(rmax, math.sqrt(r2))
+  low = math.min(low, X[#X][i])
+end
+sim:report("count", s:count())
+sim:report("mass", s:sum("m"))
+sim:report("r_min", rmin)
+sim:report("r_max", rmax)
+sim:report("lowest", low)
+)";
+}
+
+TEST_CASE("a shells lattice fills a disc or sphere with round layers and the body's mass", "[lattice]") {
+  const double rho0 = 2700, dx = 0.001, R = 0.01, pi = 3.14159265358979323846;
+  const auto disc = metrics("rings.lua", round_body("lattice = 'shells'", 2));
+  // circles of radius (k + 1/2) dx, k = 0..9, each with round(2 pi r / dx) sites
+  double sites = 0;
+  for (int k = 0; k < 10; ++k) sites += std::round(2 * pi * (k + 0.5));
+  CHECK(disc.at("count") == sites);
+  CHECK(disc.at("mass") == Approx(rho0 * pi * R * R).epsilon(0.01));
+  CHECK(disc.at("r_min") == Approx(0.5 * dx).epsilon(1e-9));
+  CHECK(disc.at("r_max") == Approx(R - 0.5 * dx).epsilon(1e-9));
+  // every circle has a site straight below the centre: the lowest is half a
+  // spacing inside the surface, as a grid's bottom row is, but alone there
+  CHECK(disc.at("lowest") == Approx(0.03 - R + 0.5 * dx).epsilon(1e-9));
+  const auto sphere = metrics("shells.lua", round_body("lattice = 'shells'", 3));
+  CHECK(sphere.at("mass") == Approx(rho0 * 4.0 / 3.0 * pi * R * R * R).epsilon(0.01));
+  CHECK(sphere.at("r_max") == Approx(R - 0.5 * dx).epsilon(1e-9));
+  CHECK(sphere.at("r_min") == Approx(0.5 * dx).epsilon(1e-9));
+  // the grid's disc has its outermost sites at other radii, its bottom row flat
+  const auto grid = metrics("grid.lua", round_body("lattice = 'square'", 2));
+  CHECK(grid.at("r_max") > R - 0.5 * dx + 0.1 * dx);
+}
+
 TEST_CASE("lattice options the dimension lacks, or misspelt, are refused at the line", "[lattice]") {
   CHECK_THAT(failure(run_text("fcc2.lua", block("lattice = 'fcc'"))),
-             Contains("fcc2.lua:3: sim:body: option 'lattice' must be one of 'square', 'hexagonal', got 'fcc'"));
+             Contains("fcc2.lua:3: sim:body: option 'lattice' must be one of 'square', 'hexagonal', 'shells', got 'fcc'"));
   CHECK_THAT(failure(run_text("sq3.lua", block("lattice = { kind = 'square' }", 3))),
-             Contains("sq3.lua:3: sim:body: option 'lattice.kind' must be one of 'cubic', 'fcc', 'hcp', got 'square'"));
+             Contains("sq3.lua:3: sim:body: option 'lattice.kind' must be one of 'cubic', 'fcc', 'hcp', 'shells', got 'square'"));
   CHECK_THAT(failure(run_text("rot3.lua", block("lattice = { kind = 'fcc', rotation = 30 }", 3))),
              Contains("rot3.lua:3: sim:body: option 'lattice.rotation' in 3-D is { axis = { x, y, z }, angle = degrees }"));
   CHECK_THAT(failure(run_text("rot2.lua", block("lattice = { rotation = { 0, 0, 30 } }"))),
