@@ -11,6 +11,8 @@
 --   sphlua decks/drop.lua dim=1 n=200              rod of 400 particles
 --   sphlua decks/drop.lua offset=1                 start a full spacing off the wall
 --   sphlua decks/drop.lua wall=bonded              a wall that holds tension (the body sticks)
+--   sphlua decks/drop.lua dim=1 wall=body          the rod strikes its mirror image, a second rod
+--   sphlua decks/drop.lua dim=2 lattice=shells     a disc of concentric rings: a round surface
 --
 -- The lowest row of particles starts `offset` spacings above the wall (0.5:
 -- the body's surface, half a spacing below that row, on the wall). The
@@ -24,13 +26,17 @@ local p = sph.params{
   E = 1e7, nu = 0.3, rho0 = 1000.0,   -- an elastic polymer; dim = 1: uniaxial stress, K = E
   v0 = 2.0,                -- impact speed [m/s]
   offset = 0.5,            -- height of the lowest particle row above the wall, in spacings
-  wall = "wall",           -- plane kind: "wall" (compression-only) | "bonded" | "symmetry"
+  wall = "wall",           -- plane kind: "wall" (compression-only) | "bonded" | "symmetry";
+                           -- "body": no plane, the body's mirror image as a second body (body-body contact)
   av = false, alpha = 1.0, beta = 1.0,
   switch = "none",         -- "none" | "morris-monaghan" | "balsara" | "shock"
   alpha_min = 0.1,
   correction = "off", lambda = 1.0, form = "paper",
   artificial_stress = 0.0,   -- eps; 0 = off (dim > 1: needs the strength the deck gives)
   integrator = "leapfrog",
+  lattice = "cubic",       -- "cubic" (square in 2-D) | "hexagonal" (2-D) | "fcc" | "hcp" (3-D) | "shells" (round surface)
+  rotation = 0.0,          -- lattice rotation [degrees]: 2-D about z; 3-D about the axis (1, 1, 0)
+  kernel = "cubic-spline", -- | "wendland-c2"
   hdx = 1.3, cfl = 0.25,    -- 0.25: the leapfrog's energy error below 1e-3 on the coarse rod
   t_end_factor = 2.0,      -- end time: the exact contact time times this, after the first touch
   snapshots = 10,
@@ -123,6 +129,7 @@ local t_end = t_flight + p.t_end_factor * exact_contact_time(p.rho0 * volume, R)
 
 local sim = sph.simulation{
   dim = dim, name = "drop", integrator = p.integrator, hdx = p.hdx, cfl = p.cfl,
+  kernel = p.kernel ~= "cubic-spline" and p.kernel or nil,
   t_end = t_end,
   viscosity = p.av and { alpha = p.alpha, beta = p.beta, switch = p.switch, alpha_min = p.alpha_min } or false,
   correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },
@@ -143,12 +150,42 @@ elseif dim == 2 then
 else
   shape, down = sph.sphere{ center = { 0, 0, h0 }, radius = R }, { 0, 0, -p.v0 }
 end
-local ball = sim:body{ name = "ball", material = mat, dx = dx, shape = shape, velocity = down }
-local origin = { 0, 0, 0 }
-local normal = { 0, 0, 0 }
-normal[dim] = 1
-sim:plane{ name = "wall", point = { table.unpack(origin, 1, dim) }, normal = { table.unpack(normal, 1, dim) },
-           kind = p.wall }
+-- the lattice: given only when not the plain axis-aligned one (its bottom row
+-- is a flat facet some sqrt(8 R dx) wide where it meets the wall)
+local lattice
+if p.lattice ~= "cubic" or p.rotation ~= 0 then
+  if dim == 1 then error("lattice and rotation do not apply in 1-D") end
+  local kind = (p.lattice == "cubic" and dim == 2) and "square" or p.lattice
+  lattice = { kind = kind, rotation = dim == 2 and p.rotation or { axis = { 1, 1, 0 }, angle = p.rotation } }
+end
+local ball = sim:body{ name = "ball", material = mat, dx = dx, shape = shape, velocity = down, lattice = lattice }
+-- The wall, or (wall = "body") the body's mirror image in it as a second
+-- body: the two meet by the contact between bodies, as the mirror's ghosts
+-- meet the body on a compression-only wall.
+local image
+if p.wall == "body" then
+  local ishape, up
+  if dim == 1 then
+    ishape, up = sph.segment{ from = -h0 - R, to = -h0 + R }, { p.v0 }
+  elseif dim == 2 then
+    ishape, up = sph.disc{ center = { 0, -h0 }, radius = R }, { 0, p.v0 }
+  else
+    ishape, up = sph.sphere{ center = { 0, 0, -h0 }, radius = R }, { 0, 0, p.v0 }
+  end
+  if lattice then error("wall = \"body\" takes the default lattice only (its image is filled from the other side)") end
+  image = sim:body{ name = "image", material = mat, dx = dx, shape = ishape, velocity = up }
+else
+  local origin = { 0, 0, 0 }
+  local normal = { 0, 0, 0 }
+  normal[dim] = 1
+  sim:plane{ name = "wall", point = { table.unpack(origin, 1, dim) }, normal = { table.unpack(normal, 1, dim) },
+             kind = p.wall }
+end
+-- the force on the body from the wall (or from its image)
+local function wall_force(s)
+  if image then return s:contact_force(ball)[dim] end
+  return s:wall_force("wall", ball)[dim]
+end
 
 -- ---- diagnostics, every step ----
 
@@ -158,9 +195,9 @@ local peak, t_first, t_last = 0, nil, nil
 sim:on_step{ every = 1, function(s)
   mass = mass or s:sum("m", ball)
   ke0 = ke0 or 0.5 * mass * p.v0 * p.v0
-  local f = s:wall_force("wall", ball)[dim]
+  local f = wall_force(s)
   s:record("wall_force", f)
-  s:record("ke", s:kinetic_energy())
+  s:record("ke", image and s:kinetic_energy(ball) or s:kinetic_energy())
   local E = s:total_energy()
   E0 = E0 or E
   drift = math.max(drift, math.abs(E / E0 - 1))
@@ -211,8 +248,33 @@ sim:report("contact_time_s", t_contact)
 sim:report("contact_time_exact_s", t_exact)
 sim:report("contact_time_err", t_contact / t_exact - 1)
 sim:report("peak_wall_force", peak)
-sim:report("released", (final:wall_force("wall", ball)[dim] == 0 and v_out > 0) and 1 or 0)
+sim:report("released", (wall_force(final) == 0 and v_out > 0) and 1 or 0)
 sim:report("energy_drift_max", drift)
 sim:report("min_specific_internal_energy", e_min)
 sim:report("min_internal_energy_J", ie_min)
-sim:report("vibration_fraction", (final:total_energy() - rigid) / ke0)
+sim:report("vibration_fraction", ((image and final:total_energy(ball) or final:total_energy()) - rigid) / ke0)
+-- the part of the vibration's kinetic energy below two spacings: each
+-- particle's velocity against the mean of its cell of 2 dx (what a smooth
+-- mode of the body does not have; a particle-scale mode, such as rows
+-- pairing under compression near the wall, has little else)
+local axes = { "x", "y", "z" }
+local vel = { "vx", "vy", "vz" }
+local X, V = {}, {}
+for d = 1, dim do X[d], V[d] = final:values(axes[d], ball), final:values(vel[d], ball) end
+local M = final:values("m", ball)
+local cells = {}
+for i = 1, #M do
+  local key = ""
+  for d = 1, dim do key = key .. math.floor(X[d][i] / (2 * dx)) .. "," end
+  local c = cells[key]
+  if not c then c = { m = 0, p = { 0, 0, 0 } }; cells[key] = c end
+  c.m = c.m + M[i]
+  for d = 1, dim do c.p[d] = c.p[d] + M[i] * V[d][i] end
+  cells[i] = c
+end
+local ke_small = 0
+for i = 1, #M do
+  local c = cells[i]
+  for d = 1, dim do ke_small = ke_small + 0.5 * M[i] * (V[d][i] - c.p[d] / c.m) ^ 2 end
+end
+sim:report("vibration_particle_scale", ke_small / ke0)

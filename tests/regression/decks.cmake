@@ -220,3 +220,38 @@ sphlua_deck_check("deck: parkes tip deflection near rigid-plastic and growing wi
   A=${ROUT}/parkes_5/summary.json B=${ROUT}/parkes_10/summary.json
     "abs(B.tip_deflection_ratio - 1) < 0.3"
     "3.4 < B.tip_deflection_mm / A.tip_deflection_mm < 4.6" "B.hinge_x_mm < 10")
+
+# The drop deck (docs/contact.md, results/drop): an elastic body on a
+# compression-only wall at 10 particles per radius, AV off.
+set(DROP ${PROJECT_SOURCE_DIR}/decks/drop.lua)
+# The wall is the body's mirror image as a body: a rod striking a second rod
+# (body-body contact) rebounds as the rod on the wall does, to the last digit
+# of the summary, and both keep the 15 % the dispersion of the step wave
+# leaves as vibration at 2 x 10 particles (a mass-spring chain keeps 7 %:
+# tools/chain_rebound.py).
+sphlua_deck_run("deck: drop, rod on a wall" drop_rod ${DROP} dim=1 snapshots=1)
+sphlua_deck_run("deck: drop, rod on its image as a second body" drop_rod_body ${DROP} dim=1 wall=body snapshots=1)
+sphlua_deck_check("deck: drop, the wall acts as the body's mirror image would" "drop_rod;drop_rod_body"
+  W=${ROUT}/drop_rod/summary.json B=${ROUT}/drop_rod_body/summary.json
+    "abs(B.ke_recovery - W.ke_recovery) < 1e-12" "abs(B.contact_time_s - W.contact_time_s) < 1e-12"
+    "W.energy_drift_max < 1e-3" "0.84 < W.ke_recovery < 0.86" "abs(W.contact_time_err) < 0.01")
+# A disc of concentric rings meets the wall as a round body: the square
+# lattice's bottom row is a flat punch some sqrt(8 R dx) = 9 dx wide, stiffer
+# than Hertz's contact (measured: contact time -22 % against -16 % on rings,
+# rigid-body kinetic energy 0.875 against 0.907).
+sphlua_deck_run("deck: drop, disc of a square lattice" drop_disc ${DROP} dim=2 snapshots=1)
+sphlua_deck_run("deck: drop, disc of rings" drop_disc_rings ${DROP} dim=2 lattice=shells snapshots=1)
+sphlua_deck_check("deck: drop, a round surface meets the wall closer to Hertz" "drop_disc;drop_disc_rings"
+  Q=${ROUT}/drop_disc/summary.json S=${ROUT}/drop_disc_rings/summary.json
+    "S.contact_time_err > -0.18" "Q.contact_time_err < -0.2" "S.ke_recovery > 0.9" "Q.ke_recovery < 0.89"
+    "S.energy_drift_max < 1e-3" "S.min_internal_energy_J >= 0" "abs(S.radius_effective_m / 0.01 - 1) < 0.01")
+# At 30 particles per radius a particle-scale mode grows where the disc is
+# pressed on the wall with h = 1.3 dx (rows pairing; it grows with n: rigid
+# kinetic energy 0.93, 0.81, 0.56 at n = 20, 40, 80); h = 2 dx keeps it a
+# quarter as large (measured 0.026 against 0.0065 of the impact's energy).
+sphlua_deck_run("deck: drop, disc at n = 30" drop_disc30 ${DROP} dim=2 n=30 snapshots=1)
+sphlua_deck_run("deck: drop, disc at n = 30, hdx = 2" drop_disc30_h2 ${DROP} dim=2 n=30 hdx=2.0 snapshots=1)
+sphlua_deck_check("deck: drop, h = 2 dx keeps the wall's particle-scale mode small" "drop_disc30;drop_disc30_h2"
+  A=${ROUT}/drop_disc30/summary.json B=${ROUT}/drop_disc30_h2/summary.json
+    "A.vibration_particle_scale > 3 * B.vibration_particle_scale" "B.ke_recovery > A.ke_recovery + 0.02"
+    "B.energy_drift_max < 1e-3")
