@@ -97,12 +97,17 @@ void read_correction(OptionReader& opt, CorrectionSpec& c) {
                                                    {"shepard", CorrectionForm::Shepard},
                                                    {"conservative", CorrectionForm::Conservative}})
                      .value_or(c.form);
+        c.limiter = t.choice<CorrectionLimiter>("limiter", {{"shock", CorrectionLimiter::Shock},
+                                                            {"none", CorrectionLimiter::None}})
+                        .value_or(c.limiter);
+        c.shock_xi = t.number("shock_xi", c.shock_xi, Range::positive());
       }
       t.finish();
       return;
     }
     default:
-      opt.fail("correction", "must be 'off', 'shaw-reid' or a table { kind = 'shaw-reid', lambda = 1, form = 'paper' }");
+      opt.fail("correction", "must be 'off', 'shaw-reid' or a table { kind = 'shaw-reid', lambda = 1, form = 'paper', "
+                             "limiter = 'shock' }");
   }
 }
 

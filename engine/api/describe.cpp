@@ -49,10 +49,16 @@ std::string describe_scene(const SceneDescription& d) {
     o << "off\n";
   }
   o << "correction: ";
-  if (!fields.correction) o << "off\n";
-  else o << "shaw-reid, form "
-         << (scene.correction.form == CorrectionForm::Paper ? "paper" : scene.correction.form == CorrectionForm::Shepard ? "shepard" : "conservative")
-         << ", lambda " << scene.correction.lambda << "\n";
+  if (!fields.correction) {
+    o << "off\n";
+  } else {
+    const CorrectionSpec& c = scene.correction;
+    o << "shaw-reid, form "
+      << (c.form == CorrectionForm::Paper ? "paper" : c.form == CorrectionForm::Shepard ? "shepard" : "conservative")
+      << ", lambda " << c.lambda;
+    if (c.limiter == CorrectionLimiter::Shock) o << ", shock limiter (shock_xi " << c.shock_xi << ")\n";
+    else o << ", no shock limiter (gives back the AV at shocks too: it moves shocks)\n";
+  }
   o << "contact: "
     << (scene.contact == ContactMode::CompressionOnly ? "compression-only" : "continuum")
     << (scene.bodies.size() > 1 ? "" : " (one body: no inter-body pairs)") << "\n";

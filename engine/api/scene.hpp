@@ -74,10 +74,18 @@ enum class CorrectionKind { Off, ShawReid };
 // kernel sum of volumes. Conservative: exact momentum and energy bookkeeping.
 enum class CorrectionForm { Paper, Shepard, Conservative };
 
+// The correction's shock limiter (physics/correction_limiter_pass.hpp):
+// None gives back the smoothed AV everywhere, shocks included (the paper);
+// Shock gives back only the AV of pairs away from shocks, weighting each
+// pair's AV by (1 - f_i)(1 - f_j), f = xi / (xi + shock_xi), xi = max(-div v, 0) h / c.
+enum class CorrectionLimiter { None, Shock };
+
 struct CorrectionSpec {
   CorrectionKind kind = CorrectionKind::Off;
   double lambda = 1.0;
   CorrectionForm form = CorrectionForm::Paper;
+  CorrectionLimiter limiter = CorrectionLimiter::Shock;
+  double shock_xi = 0.05;  // the compression number at which a pair's AV is half withheld from the correction
 };
 
 // How particles of different bodies interact (docs/formulation.md 9).

@@ -99,6 +99,9 @@ void validate(SceneSpec& s) {
   }
   require(std::isfinite(s.correction.lambda) && s.correction.lambda >= 0, "correction.lambda",
           "lambda must be >= 0");
+  if (s.correction.limiter == CorrectionLimiter::Shock)
+    require(std::isfinite(s.correction.shock_xi) && s.correction.shock_xi > 0, "correction.shock_xi",
+            "the correction's shock limiter needs shock_xi > 0");
   for (const auto& pl : s.planes) {
     double n2 = 0;
     for (int d = 0; d < 3; ++d) n2 += pl.normal[d] * pl.normal[d];

@@ -15,6 +15,7 @@ const char* field_owner_name(FieldOwner o) {
     case FieldOwner::PlaneStress: return "plane stress";
     case FieldOwner::WorkVelocity: return "viscosity with the leapfrog";
     case FieldOwner::VariableH: return "variable smoothing length";
+    case FieldOwner::CorrectionLimiter: return "correction's shock limiter";
   }
   return "?";
 }

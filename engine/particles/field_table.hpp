@@ -48,6 +48,11 @@
   F(a_av_smooth, Vec, Correction, None, true, "m/s^2", "kernel-smoothed AV acceleration (the correction)", \
     "a_av_smooth_")                                                                                          \
   F(de_av_smooth, Real, Correction, None, true, "J/kg/s", "kernel-smoothed AV heating (the correction)", "") \
+  F(shock_f, Real, CorrectionLimiter, State, true, "-", "shock weight xi / (xi + shock_xi) of the correction's limiter", "") \
+  F(a_av_limited, Vec, CorrectionLimiter, Viscosity, true, "m/s^2",                                          \
+    "AV acceleration of the pairs away from shocks (what the limited correction smooths)", "a_av_limited_")   \
+  F(de_av_limited, Real, CorrectionLimiter, Viscosity, true, "J/kg/s",                                       \
+    "AV heating of the pairs away from shocks (what the limited correction smooths)", "")                     \
   F(R, Mat, ArtificialStress, State, true, "m^5/(kg s^2)", "artificial stress tensor", "r_")               \
   F(v_xsph, Vec, Xsph, None, true, "m/s", "XSPH velocity correction (dx/dt = v + v_xsph)", "v_xsph_")       \
   F(alpha_av, Real, AvSwitch, State, true, "-", "the particle's own AV alpha (AV switch)", "")             \

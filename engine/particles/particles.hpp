@@ -16,7 +16,7 @@
 namespace sphlua {
 
 // The effects that own fields (the `owner` column of the field table).
-enum class FieldOwner { Always, Strength, Viscosity, Correction, ArtificialStress, Xsph, AvSwitch, Friction, PlaneStress, WorkVelocity, VariableH };
+enum class FieldOwner { Always, Strength, Viscosity, Correction, ArtificialStress, Xsph, AvSwitch, Friction, PlaneStress, WorkVelocity, VariableH, CorrectionLimiter };
 
 struct FieldSet {
   bool strength = false;    // S, L, eps_p
@@ -29,6 +29,7 @@ struct FieldSet {
   bool plane_stress = false;  // thickness (2-D plane stress)
   bool work_velocity = false;  // v_work: leapfrog with AV (the work pass recomputes the old AV)
   bool variable_h = false;     // h_rho: the smoothing length follows the density
+  bool correction_limiter = false;  // shock_f, a_av_limited, de_av_limited: the correction's shock limiter
 
   constexpr bool has(FieldOwner o) const {
     switch (o) {
@@ -43,6 +44,7 @@ struct FieldSet {
       case FieldOwner::PlaneStress: return plane_stress;
       case FieldOwner::WorkVelocity: return work_velocity;
       case FieldOwner::VariableH: return variable_h;
+      case FieldOwner::CorrectionLimiter: return correction_limiter;
     }
     return false;
   }

@@ -7,17 +7,17 @@
 namespace sphlua {
 
 template <int D>
-std::unique_ptr<Pass<D>> make_correction_pass(CorrectionForm form, Real lambda, bool contact) {
+std::unique_ptr<Pass<D>> make_correction_pass(CorrectionForm form, Real lambda, bool contact, bool limited) {
   switch (form) {
     case CorrectionForm::Shepard:
-      return std::make_unique<ShawReidCorrectionPass<D, CorrectionVariant::Shepard>>(lambda, contact);
+      return std::make_unique<ShawReidCorrectionPass<D, CorrectionVariant::Shepard>>(lambda, contact, limited);
     case CorrectionForm::Conservative:
-      return std::make_unique<ShawReidCorrectionPass<D, CorrectionVariant::Conservative>>(lambda, contact);
+      return std::make_unique<ShawReidCorrectionPass<D, CorrectionVariant::Conservative>>(lambda, contact, limited);
     case CorrectionForm::Paper: break;
   }
-  return std::make_unique<ShawReidCorrectionPass<D, CorrectionVariant::Paper>>(lambda, contact);
+  return std::make_unique<ShawReidCorrectionPass<D, CorrectionVariant::Paper>>(lambda, contact, limited);
 }
 
-template std::unique_ptr<Pass<SPHLUA_DIM>> make_correction_pass<SPHLUA_DIM>(CorrectionForm, Real, bool);
+template std::unique_ptr<Pass<SPHLUA_DIM>> make_correction_pass<SPHLUA_DIM>(CorrectionForm, Real, bool, bool);
 
 }  // namespace sphlua

@@ -16,9 +16,12 @@
 // What stays, a_av - <a_av>, is the AV acceleration below the kernel scale:
 // it damps particle-scale noise, while the resolved part that drains kinetic
 // energy from the physical response is given back.
+// With the shock limiter (physics/correction_limiter_pass.hpp) the field
+// smoothed is a_av_limited, de_av_limited: the AV of the pairs away from
+// shocks, so the shock keeps the AV that captures it.
 // Needs a_av of every neighbour, hence its own pass after pair pass 2.
-// Reads: m, rho, h, x, v, a_av, de_av, (active, store: W). Writes: a, de or de_new,
-// a_av_smooth, de_av_smooth.
+// Reads: m, rho, h, x, v, a_av, de_av (or a_av_limited, de_av_limited), (active, store: W).
+// Writes: a, de or de_new, a_av_smooth, de_av_smooth.
 #pragma once
 #include <vector>
 
@@ -33,7 +36,8 @@ enum class CorrectionVariant { Paper, Shepard, Conservative };
 template <int D, CorrectionVariant V>
 class ShawReidCorrectionPass final : public Pass<D> {
  public:
-  ShawReidCorrectionPass(Real lambda, bool contact) : lambda_(lambda), contact_(contact) {}
+  ShawReidCorrectionPass(Real lambda, bool contact, bool limited)
+      : lambda_(lambda), contact_(contact), limited_(limited) {}
   std::string name() const override { return "correction"; }
   Stage stage() const override { return Stage::Correction; }
   std::string terms() const override {
@@ -41,7 +45,8 @@ class ShawReidCorrectionPass final : public Pass<D> {
                   : V == CorrectionVariant::Shepard ? "Shepard-normalised" : "conservative (momentum exact)";
     return std::string("Shaw-Reid acceleration correction, ") + v + ": a -= lambda <a_av>, " +
            (V == CorrectionVariant::Conservative ? "de += lambda v . <a_av>" : "de -= lambda <de_av>") +
-           " (lambda = " + std::to_string(lambda_) + ")";
+           " (lambda = " + std::to_string(lambda_) + ")" +
+           (limited_ ? ", of the AV away from shocks (a_av_limited)" : ", of all the AV, shocks included");
   }
 
   void run(StepContext<D>& ctx) override {
@@ -51,6 +56,8 @@ class ShawReidCorrectionPass final : public Pass<D> {
     vol_.resize(n);
     for_each_particle(n, [&](std::size_t i) { vol_[i] = P.m[i] / P.rho[i]; });
     const bool wendland = ctx.pairs.wendland();
+    const Vec* a_src = limited_ ? P.a_av_limited.data() : P.a_av.data();
+    const Real* de_src = limited_ ? P.de_av_limited.data() : P.de_av.data();
     if constexpr (V != CorrectionVariant::Paper) {
       shepard_.resize(n);
       for_each_particle(n, [&](std::size_t i) { shepard_[i] = P.m[i] / P.rho[i] * kernel_W<D>(wendland, 0.0, P.h[i]); });
@@ -63,14 +70,14 @@ class ShawReidCorrectionPass final : public Pass<D> {
       const Real w = P.m[i] / P.rho[i] * kernel_W<D>(wendland, 0.0, P.h[i]);
       Real f = w;
       if constexpr (V == CorrectionVariant::Conservative) f = w / shepard_[i];
-      P.a_av_smooth[i] = f * P.a_av[i];
-      P.de_av_smooth[i] = f * P.de_av[i];
+      P.a_av_smooth[i] = f * a_src[i];
+      P.de_av_smooth[i] = f * de_src[i];
     });
     rows(ctx,
-         SmoothRow<false>{vol_.data(), P.m.data(), shepard_.data(), P.a_av.data(), P.de_av.data(),
-                          P.a_av_smooth.data(), P.de_av_smooth.data(), ctx.active.data(), false},
-         SmoothRow<true>{vol_.data(), P.m.data(), shepard_.data(), P.a_av.data(), P.de_av.data(),
-                         P.a_av_smooth.data(), P.de_av_smooth.data(), ctx.active.data(), contact_});
+         SmoothRow<false>{vol_.data(), P.m.data(), shepard_.data(), a_src, de_src, P.a_av_smooth.data(),
+                          P.de_av_smooth.data(), ctx.active.data(), false},
+         SmoothRow<true>{vol_.data(), P.m.data(), shepard_.data(), a_src, de_src, P.a_av_smooth.data(),
+                         P.de_av_smooth.data(), ctx.active.data(), contact_});
     for_each_particle(n, [&](std::size_t i) {
       if constexpr (V == CorrectionVariant::Shepard) {
         P.a_av_smooth[i] /= shepard_[i];
@@ -149,7 +156,7 @@ class ShawReidCorrectionPass final : public Pass<D> {
   };
 
   Real lambda_;
-  bool contact_;
+  bool contact_, limited_;
   std::vector<Real> shepard_;
   std::vector<Real> vol_, ih_;  // m/rho, 1/h per particle (scratch)
 };

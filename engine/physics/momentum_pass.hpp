@@ -19,16 +19,20 @@
 //   mu_ij    = h_ij v_ij . x_ij / (r_ij^2 + eta^2 h_ij^2)
 //   a_av_i   = - sum_j m_j Pi_ij grad_i W_ij
 //   de_av_i  = 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij
-// a = pressure/stress part + a_av; de_new includes the AV work. With several bodies, the force
-// that each body receives from the others is summed too (contact diagnostics),
-// and with rigid planes the force each plane exerts on each body (its pairs
+// a = pressure/stress part + a_av; de_new includes the AV work. With the
+// correction's shock limiter (physics/correction_limiter_pass.hpp), also
+//   a_av_limited_i, de_av_limited_i: the same sums with each pair weighted
+//   by (1 - f_i)(1 - f_j) (shock_f), what the correction smooths.
+// With several bodies, the force that each body receives from the others is
+// summed too (contact diagnostics), and with rigid planes the force each plane exerts on each body (its pairs
 // with the plane's mirror ghosts) and their AV heating (boundaries/wall_state.hpp).
 // The pair force is kept per slot with the "store" policy (1-D, 2-D:
 // neighbors/pair_store.hpp); with "recompute" (3-D) the work pass of the next
 // step recomputes it (pair_force() below), from the state this pass saw and,
 // for the AV, the velocity it saw (v_work).
-// Reads: x, v, m, rho, p, c, h, (S), body, (active). Writes: a, de_new, de,
-// stress_weight (scratch), (a_av, de_av, mu_max, v_work), body_force, (WallState::force, av_power).
+// Reads: x, v, m, rho, p, c, h, (S), body, (active, shock_f). Writes: a, de_new, de,
+// stress_weight (scratch), (a_av, de_av, mu_max, v_work, a_av_limited, de_av_limited), body_force,
+// (WallState::force, av_power).
 #pragma once
 #include <cmath>
 #include <type_traits>
@@ -37,6 +41,7 @@
 #include "particles/particle_view.hpp"
 #include "physics/artificial_stress_weight.hpp"
 #include "physics/artificial_viscosity.hpp"
+#include "physics/shock_indicator.hpp"
 #include "physics/stress.hpp"
 #include "parallel/pair_loop.hpp"
 #include "pipeline/pair_flags.hpp"
@@ -154,6 +159,7 @@ class MomentumPass final : public Pass<D> {
     // the velocity this pass sees, for the work pass's AV on the next step
     const bool keep_v = AV && !P.v_work.empty();
     const bool variable_h = P.fields.variable_h;
+    const bool limited = AV && P.fields.correction_limiter;
     for_each_particle(n, [&](std::size_t i) {
       P.a[i].setZero();
       P.de[i] = 0.0;
@@ -165,6 +171,7 @@ class MomentumPass final : public Pass<D> {
       if constexpr (AV) {
         P.a_av[i].setZero(); P.de_av[i] = 0.0; P.mu_max[i] = 0.0;
         if (keep_v) P.v_work[i] = P.v[i];
+        if (limited) { P.a_av_limited[i].setZero(); P.de_av_limited[i] = 0.0; }
       }
     });
     if (multibody_) {
@@ -209,6 +216,9 @@ class MomentumPass final : public Pass<D> {
     Vec* a_av;
     Real* de_av;
     Real* mu_max;
+    const Real* shock_f;  // the correction's shock limiter: null without it
+    Vec* a_avl;
+    Real* de_avl;
     Vec* fk;  // Store: the pair force per slot
     Vec* sk;  // Store: fi - fj per slot
     const unsigned char* active;
@@ -225,20 +235,26 @@ class MomentumPass final : public Pass<D> {
     bool contact, multibody;
 
     struct Acc {
-      Vec a, a_av;
-      Real de_new, de_av, mu_max;
+      Vec a, a_av, a_avl;
+      Real de_new, de_av, mu_max, de_avl;
     };
     Acc begin(std::size_t i) const {
       Acc acc;
       acc.a = a[i];
       acc.de_new = de_new[i];
-      if constexpr (AV) { acc.a_av = a_av[i]; acc.de_av = de_av[i]; acc.mu_max = mu_max[i]; }
+      if constexpr (AV) {
+        acc.a_av = a_av[i]; acc.de_av = de_av[i]; acc.mu_max = mu_max[i];
+        if (shock_f) { acc.a_avl = a_avl[i]; acc.de_avl = de_avl[i]; }
+      }
       return acc;
     }
     void end(std::size_t i, const Acc& acc) const {
       a[i] = acc.a;
       de_new[i] = acc.de_new;
-      if constexpr (AV) { a_av[i] = acc.a_av; de_av[i] = acc.de_av; mu_max[i] = acc.mu_max; }
+      if constexpr (AV) {
+        a_av[i] = acc.a_av; de_av[i] = acc.de_av; mu_max[i] = acc.mu_max;
+        if (shock_f) { a_avl[i] = acc.a_avl; de_avl[i] = acc.de_avl; }
+      }
     }
     void pair(Acc& acc, std::size_t k, const Pair<D>& pr) const {
       if constexpr (Far) if (contact && !active[k]) return;
@@ -257,6 +273,13 @@ class MomentumPass final : public Pass<D> {
           de_av[j] += P.m[i] * ea;
           acc.mu_max = std::max(acc.mu_max, -pf.mu);
           mu_max[j] = std::max(mu_max[j], -pf.mu);
+          if (shock_f) {
+            const Real w = correction_pair_weight(shock_f[i], shock_f[j]);
+            acc.a_avl += (w * P.m[j]) * fa;
+            a_avl[j] -= (w * P.m[i]) * fa;
+            acc.de_avl += (w * P.m[j]) * ea;
+            de_avl[j] += (w * P.m[i]) * ea;
+          }
         }
       }
       if constexpr (Store && kForces) { fk[k] = pf.f; sk[k] = pf.fi - pf.fj; }
@@ -306,8 +329,11 @@ class MomentumPass final : public Pass<D> {
     if constexpr (Strength) w = ctx.stress_weight.data();
     else w = pw_.data();
     WallState<D>* W = ctx.walls;
+    const bool limited = AV && P.fields.correction_limiter;
     return Row<Far>{ParticleView<D>(P), w, P.a.data(), P.de_new.data(), P.a_av.data(),
-                    P.de_av.data(), P.mu_max.data(), fk, sk, ctx.active.data(), ctx.body_force.data(),
+                    P.de_av.data(), P.mu_max.data(), limited ? P.shock_f.data() : nullptr,
+                    limited ? P.a_av_limited.data() : nullptr, limited ? P.de_av_limited.data() : nullptr,
+                    fk, sk, ctx.active.data(), ctx.body_force.data(),
                     ctx.body_pair_force.data(), ctx.bodies, W ? W->force.data() : nullptr,
                     W ? W->av_power.data() : nullptr, W ? W->ghost_plane->data() : nullptr, P.owned,
                     av_, asw_, av_.eta * av_.eta, contact_, multibody_};

@@ -30,4 +30,9 @@ inline Real shock_weight(Real drho, Real rho, Real h, Real c, Real xi0) {
   return den > 0 ? x / den : Real(0);
 }
 
+// The weight of pair ij's AV in what the Shaw-Reid correction gives back
+// (physics/correction_limiter_pass.hpp): symmetric in i and j, so the
+// weighted pair terms stay equal and opposite.
+inline Real correction_pair_weight(Real fi, Real fj) { return (1 - fi) * (1 - fj); }
+
 }  // namespace sphlua

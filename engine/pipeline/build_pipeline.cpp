@@ -11,6 +11,7 @@
 #include "physics/av_switch_pass.hpp"
 #include "physics/balsara_pass.hpp"
 #include "physics/body_force_pass.hpp"
+#include "physics/correction_limiter_pass.hpp"
 #include "physics/correction_pass.hpp"
 #include "physics/gradient_correction_pass.hpp"
 #include "physics/shock_switch_pass.hpp"
@@ -67,6 +68,8 @@ BuiltPipeline<D> build_pipeline(const SceneSpec& scene, const SceneEffects& fx, 
 
   if constexpr (effect_compiled(Effect::ArtificialStress))
     if (P.fields.artificial_stress) pipe.add(std::make_unique<ArtificialStressPass<D>>(scene.artificial_stress.eps));
+  // after the EOS (this evaluation's c), before the ghosts take their state
+  if (P.fields.correction_limiter) pipe.add(std::make_unique<CorrectionLimiterPass<D>>(scene.correction.shock_xi));
   if (out.mirror) pipe.add(std::make_unique<MirrorPass<D>>(out.mirror, MirrorHook::State));
   if (P.fields.av_switch && scene.viscosity.av_switch == AvSwitch::MorrisMonaghan)
     pipe.add(std::make_unique<AvSwitchPass<D>>(scene.viscosity.alpha_min, scene.viscosity.alpha, scene.viscosity.decay));
@@ -85,7 +88,8 @@ BuiltPipeline<D> build_pipeline(const SceneSpec& scene, const SceneEffects& fx, 
   if constexpr (effect_compiled(Effect::Correction)) {
     if (P.fields.correction) {
       if (out.mirror) pipe.add(std::make_unique<MirrorPass<D>>(out.mirror, MirrorHook::Viscosity));
-      pipe.add(make_correction_pass<D>(scene.correction.form, scene.correction.lambda, o.activity()));
+      pipe.add(make_correction_pass<D>(scene.correction.form, scene.correction.lambda, o.activity(),
+                                       P.fields.correction_limiter));
       if (scene.correction.form == CorrectionForm::Conservative && fx.leapfrog)
         pipe.add(std::make_unique<CorrectionWorkPass<D>>(scene.correction.lambda));
     }

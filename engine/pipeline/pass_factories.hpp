@@ -51,7 +51,7 @@ std::unique_ptr<Pass<D>> make_continuity_pass(const PairFlags& flags, const Pair
 template <int D>
 std::unique_ptr<Pass<D>> make_momentum_pass(const PairFlags& flags, const PairPassOptions& o);
 template <int D>
-std::unique_ptr<Pass<D>> make_correction_pass(CorrectionForm form, Real lambda, bool contact);
+std::unique_ptr<Pass<D>> make_correction_pass(CorrectionForm form, Real lambda, bool contact, bool limited);
 template <int D>
 std::unique_ptr<Pass<D>> make_wall_friction_pass(const PairFlags& flags, const PairPassOptions& o,
                                                  std::shared_ptr<const MirrorGhosts<D>> mirror);

@@ -12,6 +12,7 @@ SceneEffects scene_effects(const SceneSpec& scene, int dim) {
     if (scene.materials[b.material].strength.any()) fs.strength = true;
   fs.viscosity = scene.viscosity.enabled;
   fs.correction = fs.viscosity && scene.correction.kind != CorrectionKind::Off;
+  fs.correction_limiter = fs.correction && scene.correction.limiter == CorrectionLimiter::Shock;
   fs.artificial_stress = scene.artificial_stress.enabled;
   fs.xsph = scene.xsph.enabled;
   // both switches give each particle its own alpha (alpha_av)

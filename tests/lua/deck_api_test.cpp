@@ -192,6 +192,14 @@ TEST_CASE("simulation options are checked", "[options]") {
              Contains("must be one of 'cubic-spline', 'wendland-c2', got 'wendland'"));
   CHECK_THAT(sim("dim = 1, t_end = 1, correction = { kind = 'shaw-reid', form = 'exact' }"),
              Contains("option 'correction.form' must be one of 'paper', 'shepard', 'conservative'"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, correction = { kind = 'shaw-reid', limiter = 'switch' }"),
+             Contains("sim.lua:2: sph.simulation: option 'correction.limiter' must be one of 'shock', 'none', got 'switch'"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, correction = { kind = 'shaw-reid', limiter = 'shock', shock_xi = 0 }"),
+             Contains("sim.lua:2: sph.simulation: option 'correction.shock_xi' must be > 0, got 0"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, correction = { kind = 'shaw-reid', shock_xi = -0.1 }"),
+             Contains("sim.lua:2: sph.simulation: option 'correction.shock_xi' must be > 0, got -0.1"));
+  CHECK_THAT(sim("dim = 1, t_end = 1, correction = { kind = 'shaw-reid', shock_ix = 0.1 }"),
+             Contains("unknown option 'shock_ix' in 'correction' (did you mean 'shock_xi'?"));
   CHECK_THAT(sim("dim = 1, t_end = 1, continuity = 'density'"),
              Contains("option 'continuity' must be one of 'mass', 'volume', got 'density'"));
   CHECK_THAT(sim("dim = 1, t_end = 1, correction = 'shaw-reed'"), Contains("(did you mean 'shaw-reid'?)"));

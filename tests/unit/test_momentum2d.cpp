@@ -23,6 +23,7 @@ constexpr double kR = 5e-3, kDx = 0.5e-3, kV = 200.0, kRho0 = 7850.0;
 struct DiscsOptions {
   bool av = true;
   bool correction = false;
+  CorrectionLimiter limiter = CorrectionLimiter::None;  // the paper's correction unless set
   std::string strength = "von-mises";  // or "elastic", "none"
   std::string eos = "linear";          // or "mie-grueneisen"
   long steps = 200;      // max_steps (0: run to t_end)
@@ -51,6 +52,7 @@ SceneSpec base_scene(const DiscsOptions& o) {
   s.viscosity.alpha = 1.0;
   s.viscosity.beta = 1.0;
   s.correction.kind = o.correction ? CorrectionKind::ShawReid : CorrectionKind::Off;
+  s.correction.limiter = o.limiter;
   s.contact = ContactMode::CompressionOnly;
   s.materials.push_back(steel(o.strength, o.eos));
   return s;
@@ -88,12 +90,14 @@ SceneSpec discs_scene(const DiscsOptions& o) {
 //   sigma    = -p I + S (in-plane part),  Pi_ij as in section 5,
 //   a_av_i   = - sum_j m_j Pi_ij grad_i W_ij
 //   <a_av>_i = sum_j (m_j/rho_j) a_av_j W_ij, j = i included with W(0, h_i)
+// With the shock limiter, <a_av> smooths instead the AV weighted per pair by
+// (1 - f_i)(1 - f_j), f the engine's shock_f field.
 // The engine's pair pass uses the half-step velocity, v^{n+1} - dt/2 a^{n+1}
 // (dt the step just taken). All pairs take part: with several bodies, call
 // this only while the contact is closed; the pairs it has cut one by one
 // (StepView::cut_contact_pairs) are left out.
 struct RefOptions {
-  bool strength = false, av = false, correction = false;
+  bool strength = false, av = false, correction = false, limiter = false;
   double dt = 0;  // the step that led to this state
   double alpha = 1, beta = 1, eta = 0.1, lambda = 1;
 };
@@ -129,7 +133,9 @@ RefMismatch reference_mismatch(StepView& v, const RefOptions& o) {
     const auto a1 = v.values("a_av_smooth_x"), a2 = v.values("a_av_smooth_y");
     for (std::size_t i = 0; i < n; ++i) sm_eng[i] = {a1[i], a2[i]};
   }
-  std::vector<V2> a(n, V2::Zero()), aav(n, V2::Zero()), sm(n, V2::Zero());
+  std::vector<double> f(n, 0.0);
+  if (o.limiter) f = v.values("shock_f");
+  std::vector<V2> a(n, V2::Zero()), aav(n, V2::Zero()), sm(n, V2::Zero()), src(n, V2::Zero());
   const auto cut_list = v.cut_contact_pairs();
   const std::set<std::pair<long, long>> cut(cut_list.begin(), cut_list.end());
   const double eta2 = o.eta * o.eta;
@@ -148,14 +154,15 @@ RefMismatch reference_mismatch(StepView& v, const RefOptions& o) {
       const double mu = hij * vdotx / (r * r + eta2 * hij * hij);
       const double Pi = (-o.alpha * 0.5 * (c[i] + c[j]) * mu + o.beta * mu * mu) / (0.5 * (rho[i] + rho[j]));
       aav[i] -= m[j] * Pi * g;
+      src[i] -= (1 - f[i]) * (1 - f[j]) * m[j] * Pi * g;
     }
   if (o.correction)
     for (std::size_t i = 0; i < n; ++i) {
-      sm[i] = m[i] / rho[i] * K::W(0.0, h[i]) * aav[i];
+      sm[i] = m[i] / rho[i] * K::W(0.0, h[i]) * src[i];
       for (std::size_t j = 0; j < n; ++j) {
         if (i == j || cut.count({static_cast<long>(std::min(i, j)), static_cast<long>(std::max(i, j))})) continue;
         const double r = (pos[i] - pos[j]).norm(), hij = 0.5 * (h[i] + h[j]);
-        if (r < 2 * hij) sm[i] += m[j] / rho[j] * K::W(r, hij) * aav[j];
+        if (r < 2 * hij) sm[i] += m[j] / rho[j] * K::W(r, hij) * src[j];
       }
     }
   for (std::size_t i = 0; i < n; ++i) a[i] += aav[i] - (o.correction ? o.lambda : 0.0) * sm[i];
@@ -239,6 +246,7 @@ DiscsResult run_discs(const DiscsOptions& o) {
       ro.strength = o.strength != "none";
       ro.av = o.av;
       ro.correction = corr;
+      ro.limiter = corr && o.limiter == CorrectionLimiter::Shock;
       ro.dt = s.time() - t_prev;
       const auto mm = reference_mismatch(s, ro);
       r.ref.a = std::max(r.ref.a, mm.a);
@@ -285,23 +293,28 @@ TEST_CASE("2-D discs: with the Shaw-Reid correction, momentum changes exactly by
   // <a_av>_i is not exactly zero). What must hold to round-off is that it is
   // the only source: p(t) - p(0) = -lambda sum_steps dt/2 (A^n + A^{n+1}),
   // A = sum_i m_i <a_av>_i from the a_av_smooth fields.
-  DiscsOptions o;
-  o.correction = true;
-  const auto r = run_discs(o);
-  const double scale = r.m_total * kV;
-  INFO(r.steps << " steps: max |p - p0| / (M v0) = " << r.max_dp / scale << ", predicted correction momentum "
-       << r.max_corr_dp / scale << ", max |p - p0 - predicted| / (M v0) = " << r.max_dp_pred / scale);
-  CHECK(r.steps == 200);
-  CHECK(r.max_dp_pred / scale < 1e-12);
-  CHECK(r.max_corr_dp / scale > 1e-10);  // the bookkeeping is tested on a non-trivial amount
-  // the smoothed AV acceleration and the corrected total are those of
-  // docs/formulation.md 6, recomputed by brute force
-  INFO("reference checks " << r.ref_checks << ": a " << r.ref.a << ", a_av " << r.ref.a_av << ", <a_av> "
-       << r.ref.a_av_smooth);
-  CHECK(r.ref_checks >= 2);
-  CHECK(r.ref.a < 1e-9);
-  CHECK(r.ref.a_av < 1e-9);
-  CHECK(r.ref.a_av_smooth < 1e-9);
+  // The same with the shock limiter: its limited field is a sum of pair terms too.
+  for (const CorrectionLimiter limiter : {CorrectionLimiter::None, CorrectionLimiter::Shock}) {
+    DiscsOptions o;
+    o.correction = true;
+    o.limiter = limiter;
+    INFO((limiter == CorrectionLimiter::Shock ? "with the shock limiter" : "without the limiter"));
+    const auto r = run_discs(o);
+    const double scale = r.m_total * kV;
+    INFO(r.steps << " steps: max |p - p0| / (M v0) = " << r.max_dp / scale << ", predicted correction momentum "
+         << r.max_corr_dp / scale << ", max |p - p0 - predicted| / (M v0) = " << r.max_dp_pred / scale);
+    CHECK(r.steps == 200);
+    CHECK(r.max_dp_pred / scale < 1e-12);
+    CHECK(r.max_corr_dp / scale > 1e-10);  // the bookkeeping is tested on a non-trivial amount
+    // the smoothed AV acceleration and the corrected total are those of
+    // docs/formulation.md 6, recomputed by brute force
+    INFO("reference checks " << r.ref_checks << ": a " << r.ref.a << ", a_av " << r.ref.a_av << ", <a_av> "
+         << r.ref.a_av_smooth);
+    CHECK(r.ref_checks >= 2);
+    CHECK(r.ref.a < 1e-9);
+    CHECK(r.ref.a_av < 1e-9);
+    CHECK(r.ref.a_av_smooth < 1e-9);
+  }
 }
 
 namespace {
