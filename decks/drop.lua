@@ -29,6 +29,7 @@ local p = sph.params{
   switch = "none",         -- "none" | "morris-monaghan" | "balsara" | "shock"
   alpha_min = 0.1,
   correction = "off", lambda = 1.0, form = "paper",
+  limiter = "shock", limiter_xi = 0.05,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
   artificial_stress = 0.0,   -- eps; 0 = off (dim > 1: needs the strength the deck gives)
   integrator = "leapfrog",
   hdx = 1.3, cfl = 0.25,    -- 0.25: the leapfrog's energy error below 1e-3 on the coarse rod
@@ -125,7 +126,8 @@ local sim = sph.simulation{
   dim = dim, name = "drop", integrator = p.integrator, hdx = p.hdx, cfl = p.cfl,
   t_end = t_end,
   viscosity = p.av and { alpha = p.alpha, beta = p.beta, switch = p.switch, alpha_min = p.alpha_min } or false,
-  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },
+  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form,
+                                                    limiter = p.limiter, shock_xi = p.limiter_xi },
   artificial_stress = p.artificial_stress > 0 and { eps = p.artificial_stress, n = 4 } or false,
   output = { every = t_end / p.snapshots },
 }

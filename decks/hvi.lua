@@ -24,6 +24,7 @@ local p = sph.params{
   integrator = "leapfrog",   -- | "predictor-corrector"
   av = true, alpha = 1.0, beta = 1.5, eta = 0.1,
   correction = "off", lambda = 1.0, form = "paper",
+  limiter = "shock", limiter_xi = 0.05,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
   switch = "none",
   artificial_stress = 0.3,   -- eps; 0 = off
   xsph = 0.5,                -- eps; 0 = off
@@ -38,7 +39,8 @@ local sim = sph.simulation{
   kernel = p.kernel, integrator = p.integrator, hdx = p.hdx, cfl = p.cfl,
   t_end = p.t_end,
   viscosity = p.av and { alpha = p.alpha, beta = p.beta, eta = p.eta, switch = p.switch } or false,
-  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },
+  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form,
+                                                    limiter = p.limiter, shock_xi = p.limiter_xi },
   artificial_stress = p.artificial_stress > 0 and { eps = p.artificial_stress } or false,
   xsph = p.xsph > 0 and { eps = p.xsph } or false,
   output = { every = p.t_end / p.snapshots },

@@ -10,6 +10,7 @@
 --   sphlua decks/noh.lua                        200 particles, variable h
 --   sphlua decks/noh.lua smoothing=constant     h = hdx dx throughout
 --   sphlua decks/noh.lua n=800 gamma=1.4
+--   sphlua decks/noh.lua correction=shaw-reid form=conservative   with its shock limiter (the default)
 --
 -- Why variable h (docs/smoothing.md): the shock compresses the gas 4 times,
 -- so with h constant each post-shock particle has 4 times the neighbours of
@@ -49,7 +50,12 @@ local p = sph.params{
   smoothing = "variable",   -- | "constant"
   hdx = 1.3,
   cfl = 0.15,               -- see above: the leapfrog's error at the shock
-  alpha = 1.0, beta = 2.0,
+  av = true, alpha = 1.0, beta = 2.0,
+  switch = "none",          -- | "morris-monaghan" | "balsara" | "shock"
+  correction = "off",       -- | "shaw-reid"
+  form = "paper",           -- | "conservative" | "shepard"
+  limiter = "shock",        -- | "none": the correction without its shock limiter (moves the shock)
+  limiter_xi = 0.05,        -- the limiter's shock_xi
   integrator = "leapfrog",
   continuity = "mass",      -- | "volume"
   snapshots = 4,
@@ -62,7 +68,8 @@ local sim = sph.simulation{
   integrator = p.integrator, hdx = p.hdx, cfl = p.cfl, t_end = p.t_end,
   smoothing = p.smoothing,
   continuity = p.continuity,
-  viscosity = { alpha = p.alpha, beta = p.beta },
+  viscosity = p.av and { alpha = p.alpha, beta = p.beta, switch = p.switch } or false,
+  correction = p.correction == "off" and "off" or { kind = p.correction, form = p.form, limiter = p.limiter, shock_xi = p.limiter_xi },
   output = { every = p.t_end / p.snapshots },
 }
 local gas = sph.material{ name = "gas", rho0 = p.rho0, eos = { kind = "ideal-gas", gamma = p.gamma } }

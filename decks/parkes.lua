@@ -33,6 +33,7 @@ local p = sph.params{
   integrator = "leapfrog",   -- | "predictor-corrector"
   av = true, alpha = 1.0, beta = 1.0,
   correction = "shaw-reid", lambda = 1.0, form = "paper",
+  limiter = "shock", limiter_xi = 0.05,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
   switch = "none",           -- | "morris-monaghan" | "balsara" (AV off in shear and rotation)
   continuity = "volume",
   gradient_correction = false,  -- Randles-Libersky correction of the velocity gradient
@@ -56,7 +57,8 @@ local sim = sph.simulation{
   kernel = p.kernel, integrator = p.integrator, hdx = p.hdx, cfl = p.cfl,
   t_end = p.t_end,
   viscosity = p.av and { alpha = p.alpha, beta = p.beta, switch = p.switch } or false,
-  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },
+  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form,
+                                                    limiter = p.limiter, shock_xi = p.limiter_xi },
   contact = "continuum",     -- clamp, beam and striker are bonded
   continuity = p.continuity,
   gradient_correction = p.gradient_correction,

@@ -21,6 +21,7 @@ local p = sph.params{
   integrator = "leapfrog",   -- | "predictor-corrector"
   av = true, alpha = 1.0, beta = 1.0,
   correction = "off", lambda = 1.0, form = "paper",
+  limiter = "shock", limiter_xi = 0.05,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
   artificial_stress = 0.3,     -- eps; 0 = off
   xsph = 0.5,                  -- eps; 0 = off
   contact = "compression-only",
@@ -41,7 +42,8 @@ local sim = sph.simulation{
   dt = p.dt > 0 and p.dt or nil,
   t_end = p.t_end,
   viscosity = p.av and { alpha = p.alpha, beta = p.beta } or false,
-  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },
+  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form,
+                                                    limiter = p.limiter, shock_xi = p.limiter_xi },
   artificial_stress = p.artificial_stress > 0 and { eps = p.artificial_stress, n = 4 } or false,
   xsph = p.xsph > 0 and { eps = p.xsph } or false,
   contact = p.contact,

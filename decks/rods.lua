@@ -20,6 +20,8 @@ local p = sph.params{
   correction = "shaw-reid",  -- "shaw-reid" or "off"
   lambda = 1.0,          -- strength of the correction
   form = "paper",        -- "paper", "shepard" or "conservative"
+  limiter = "shock",         -- the correction's shock limiter: "shock" | "none" (the paper's: moves shocks)
+  limiter_xi = 0.05,
   switch = "none",       -- AV switch: "none", "morris-monaghan" (alpha is then the maximum) or "balsara"
   alpha_min = 0.1,
   integrator = "leapfrog",   -- | "predictor-corrector"
@@ -43,7 +45,8 @@ local sim = sph.simulation{
   cfl = p.cfl,
   t_end = t_end,
   viscosity = p.av and { alpha = p.alpha, beta = p.beta, switch = p.switch, alpha_min = p.alpha_min } or false,
-  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },
+  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form,
+                                                    limiter = p.limiter, shock_xi = p.limiter_xi },
   contact = "compression-only",
   output = { every = t_end / p.snapshots },
 }

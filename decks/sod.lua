@@ -9,7 +9,8 @@
 --
 --   sphlua decks/sod.lua                     400 particles, AV alpha = 1, beta = 2
 --   sphlua decks/sod.lua n=800               finer
---   sphlua decks/sod.lua correction=shaw-reid
+--   sphlua decks/sod.lua correction=shaw-reid                  with its shock limiter (the default)
+--   sphlua decks/sod.lua correction=shaw-reid limiter=none     without: the shock lags 1.6 % of the tube
 --
 -- Set-up: equal spacing (setup = "equal-spacing", the default), dx = 1 / n
 -- over the tube [-0.5, 0.5], n/2 particles a side, so the two bodies differ
@@ -38,7 +39,9 @@
 -- falling from 0.60 to 0.48 over 0.015) and overshoots u* at its tail, an
 -- error made at the initial jump that stays self-similar (spreading the
 -- jump over 0.5 to 2 dx does not remove it). tools/sod_table.py tabulates
--- resolutions and dissipation options (results/sod/).
+-- resolutions and dissipation options (results/sod/). The Shaw-Reid
+-- correction needs its shock limiter here (docs/formulation.md 6): with it
+-- the shock is AV alone's to 0.03 % of the tube, without it 1.3 % behind.
 --
 -- Metrics: l1_rho, l1_u, l1_p (volume-weighted mean |q - q_exact| over the
 -- tube, i.e. the L1 norm over the tube's length), l1_rho_rel = l1_rho /
@@ -57,8 +60,10 @@ local p = sph.params{
   cfl = 0.3,
   av = true, alpha = 1.0, beta = 2.0,
   correction = "off",       -- | "shaw-reid"
-  form = "paper",
-  switch = "none",          -- | "morris-monaghan" | "balsara"
+  form = "paper",           -- | "conservative" | "shepard"
+  limiter = "shock",        -- | "none": the correction without its shock limiter (moves the shock)
+  limiter_xi = 0.05,        -- the limiter's shock_xi
+  switch = "none",          -- | "morris-monaghan" | "balsara" | "shock"
   integrator = "leapfrog",
   continuity = "volume",    -- | "mass"
   snapshots = 4,
@@ -74,7 +79,7 @@ local sim = sph.simulation{
   dim = 1, name = "sod",
   integrator = p.integrator, hdx = p.hdx, cfl = p.cfl, t_end = p.t_end,
   viscosity = p.av and { alpha = p.alpha, beta = p.beta, switch = p.switch } or false,
-  correction = p.correction == "off" and "off" or { kind = p.correction, form = p.form },
+  correction = p.correction == "off" and "off" or { kind = p.correction, form = p.form, limiter = p.limiter, shock_xi = p.limiter_xi },
   contact = "continuum",
   continuity = p.continuity,
   output = { every = p.t_end / p.snapshots },

@@ -29,6 +29,7 @@ local p = sph.params{
   integrator = "leapfrog",   -- | "predictor-corrector"
   av = true, alpha = 1.0, beta = 1.0,
   correction = "shaw-reid", lambda = 1.0, form = "paper",
+  limiter = "shock", limiter_xi = 0.05,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
   xsph = 0.0,
   friction = 0.0,            -- Coulomb coefficient of the wall; 0 = frictionless
   wall = "bonded",           -- plane kind: "bonded" | "wall" (compression-only, docs/contact.md)
@@ -46,7 +47,8 @@ local sim = sph.simulation{
   kernel = p.kernel, integrator = p.integrator, hdx = p.hdx, cfl = p.cfl,
   t_end = p.t_end,
   viscosity = p.av and { alpha = p.alpha, beta = p.beta } or false,
-  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },
+  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form,
+                                                    limiter = p.limiter, shock_xi = p.limiter_xi },
   xsph = p.xsph > 0 and { eps = p.xsph } or false,
   gradient_correction = p.gradient_correction,
   output = { every = p.t_end / p.snapshots },

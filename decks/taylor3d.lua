@@ -24,6 +24,7 @@ local p = sph.params{
   integrator = "leapfrog",   -- | "predictor-corrector"
   av = true, alpha = 1.0, beta = 1.0,
   correction = "shaw-reid", lambda = 1.0, form = "paper",
+  limiter = "shock", limiter_xi = 0.05,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
   switch = "none",
   wall = "bonded",        -- plane kind: "bonded" | "wall" (compression-only, docs/contact.md)
   cfl = 0.3,
@@ -39,7 +40,8 @@ local sim = sph.simulation{
   kernel = p.kernel, integrator = p.integrator, hdx = p.hdx, cfl = p.cfl,
   t_end = p.t_end,
   viscosity = p.av and { alpha = p.alpha, beta = p.beta, switch = p.switch } or false,
-  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },
+  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form,
+                                                    limiter = p.limiter, shock_xi = p.limiter_xi },
   output = { every = p.t_end / p.snapshots },
 }
 
