@@ -18,7 +18,7 @@ set_tests_properties("study: --quick writes tables and plots" PROPERTIES
 # SPEC = problem:options:resolutions per option:largest plausible error
 add_test(NAME "study: --quick files, sane numbers, rows, cache"
   COMMAND ${SPHLUA_SYSTEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_study.py ${STUDY_OUT}
-    P1:noav,av,sr,shepard,cons,mm97:2:0.3 P2:av,sr:1:0.3 P3:av,sr:1:1.0 P4:av,sr:2:0.2
+    P1:noav,av,sr,shepard,cons,mm97,srl,consl:2:0.3 P2:av,sr:1:0.3 P3:av,sr:1:1.0 P4:av,sr:2:0.2
     --rerun ${STUDY_CMD})
 set_tests_properties("study: --quick files, sane numbers, rows, cache" PROPERTIES FIXTURES_REQUIRED study_quick)
 

@@ -13,7 +13,7 @@ from .problems import OPTIONS  # noqa: E402
 from .report import finite, pareto, read_series, res_text, series_file  # noqa: E402
 
 COLOURS = {k: c for (k, _, _), c in zip(OPTIONS, ["#7f7f7f", "#1f77b4", "#d62728", "#ff7f0e", "#2ca02c", "#9467bd",
-                                                       "#8c564b", "#e377c2"])}
+                                                       "#8c564b", "#e377c2", "#17becf", "#bcbd22"])}
 VARIANT_MARKERS = ["o", "s", "^", "D", "v", "P"]
 
 

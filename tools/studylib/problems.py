@@ -15,17 +15,29 @@ from typing import Callable, Optional
 OPTIONS = [
     ("noav", "AV off", {"av": "false", "correction": "off"}),
     ("av", "AV", {"av": "true", "correction": "off"}),
-    ("sr", "AV + correction (paper)", {"av": "true", "correction": "shaw-reid", "form": "paper"}),
-    ("shepard", "AV + correction, Shepard", {"av": "true", "correction": "shaw-reid", "form": "shepard"}),
-    ("cons", "AV + correction, conservative", {"av": "true", "correction": "shaw-reid", "form": "conservative"}),
+    ("sr", "AV + correction (paper), no limiter", {"av": "true", "correction": "shaw-reid", "form": "paper", "limiter": "none"}),
+    ("shepard", "AV + correction, Shepard, no limiter", {"av": "true", "correction": "shaw-reid", "form": "shepard", "limiter": "none"}),
+    ("cons", "AV + correction, conservative, no limiter", {"av": "true", "correction": "shaw-reid", "form": "conservative",
+                                               "limiter": "none"}),
     ("mm97", "AV, Morris-Monaghan switch", {"av": "true", "correction": "off", "switch": "morris-monaghan"}),
     ("balsara", "AV, Balsara switch", {"av": "true", "correction": "off", "switch": "balsara"}),
     ("shock", "AV, shock switch", {"av": "true", "correction": "off", "switch": "shock"}),
+    ("srl", "AV + limited correction (paper)", {"av": "true", "correction": "shaw-reid", "form": "paper",
+                                                "limiter": "shock"}),
+    ("consl", "AV + limited correction, conservative", {"av": "true", "correction": "shaw-reid",
+                                                        "form": "conservative", "limiter": "shock"}),
 ]
 OPTION_LABEL = {k: label for k, label, _ in OPTIONS}
 # Parameters an option may leave unset in a deck that lacks them (AV off does
 # not need a correction switch); every other parameter of the option must exist.
-OPTIONAL_PARAMS = {"correction"}
+OPTIONAL_PARAMS = {"correction", "limiter"}
+# Parameters decks gained after runs were cached, with the value that gives
+# what those runs did (the correction had no shock limiter: limiter = "none",
+# bitwise the same results). A cached summary without the parameter counts as
+# made with this value, and the value is left out of the run's directory name,
+# so those runs stay valid; the command line passes it, since the deck's
+# default may be another.
+SINCE_ADDED = {"limiter": "none"}
 
 
 @dataclass
@@ -91,6 +103,11 @@ COMMON_AXES = [
 # The benchmarks' option sets (the switches added for the wall rebound are
 # not run on them: their tables and cached runs stay as they were).
 BENCHMARK_OPTIONS = ["noav", "av", "sr", "shepard", "cons", "mm97"]
+# The wall rebound's: the options before the correction had a limiter.
+DROP_OPTIONS = ["noav", "av", "sr", "shepard", "cons", "mm97", "balsara", "shock"]
+# The shock problems (exact solutions): every option, the correction with and
+# without its shock limiter (docs/formulation.md 6).
+SHOCK_OPTIONS = ["av", "shock", "mm97", "balsara", "sr", "cons", "srl", "consl"]
 
 # The wall rebound (decks/drop.lua) in each dimension: every option.
 def _drop(dim, full, quick, title, reference_text):
@@ -102,7 +119,7 @@ def _drop(dim, full, quick, title, reference_text):
         fixed={"dim": str(dim), "snapshots": "1"},
         columns=["ke_recovery", "ke_total_recovery", "rebound_velocity_err", "contact_time_err",
                  "energy_drift_max", "min_internal_energy_J", "min_specific_internal_energy"],
-        history=("ke", "kinetic energy / initial", True), pick_res=10,
+        history=("ke", "kinetic energy / initial", True), pick_res=10, options=list(DROP_OPTIONS),
         note="ke_recovery: the rigid-body kinetic energy after the release over the impact's (the restitution "
              "squared); ke_total_recovery: all kinetic energy, mean over the free flight; contact_time_err "
              "against 2 L / c0 (rod) or Hertz (disc, sphere). docs/contact.md reads this table.",
@@ -119,6 +136,7 @@ PROBLEMS = [
         fixed={"snapshots": "1"},
         columns=["ke_recovery", "contact_time_err", "rebound_velocity_err", "peak_stress_err", "energy_drift_max"],
         history=("ke", "kinetic energy / initial", True), history_res=200, pick_res=200,
+        options=BENCHMARK_OPTIONS + ["srl", "consl"],
         note="Other errors against the exact solution are columns (contact_time_err, rebound_velocity_err, "
              "peak_stress_err); energy_drift_max is the total-energy drift (0 for an energy-conserving scheme).",
     ),
@@ -212,7 +230,7 @@ PROBLEMS = [
         reference_text="total energy is conserved: error = |energy drift|",
         fixed={"snapshots": "1"},
         columns=["stable", "energy_drift_max", "max_speed_ratio", "dt_ratio_min", "penetration_mm", "perforated"],
-        options=["av", "sr", "cons", "mm97"], quick_options=["av", "sr"],
+        options=["av", "sr", "cons", "mm97", "srl", "consl"], quick_options=["av", "sr"],
         peers=[Peer("pysph_quick_stiffened", "hvi", ["--quick", "--", "--as-shipped"], 0.0004)],
         peer_quantity="energy_drift",
         peer_note="PySPH with Mie-Grueneisen blows up after about 190 steps; its row is the shipped "
@@ -225,6 +243,34 @@ PROBLEMS = [
     _drop(3, [6, 10], [6], "W3 elastic sphere dropped on a wall (3-D)",
           "quasi-static Hertz: all kinetic energy comes back"),
 ]
+PROBLEMS += [
+    Problem(
+        key="S1", deck="sod.lua", title="S1 Sod's shock tube (1-D gas)",
+        res_param="n", full=[200, 400, 800], quick=[200],
+        dx=lambda n, p: 1.0 / float(n),
+        quantity="shock_position_err", reference=0.0, error_kind="abs",
+        reference_text="exact Riemann solution: error = |shock position error| / domain length",
+        fixed={"snapshots": "1"},
+        columns=["l1_rho_rel", "shock_position_err", "l1_u", "l1_p"],
+        options=list(SHOCK_OPTIONS), pick_res=400,
+        note="Errors against the exact solution (the deck's Riemann solver, checked against tools/exact): "
+             "l1_rho_rel = L1 density error over the left state, shock_position_err over the domain length. "
+             "Where the correction must not be used without its limiter: compare sr, cons with srl, consl.",
+    ),
+    Problem(
+        key="S2", deck="noh.lua", title="S2 Noh's planar shock (1-D gas, variable h)",
+        res_param="n", full=[100, 200, 400], quick=[100],
+        dx=lambda n, p: 1.0 / float(n),
+        quantity="rho_post", reference="metric:rho_post_exact",
+        reference_text="exact: post-shock density rho0 (gamma + 1) / (gamma - 1)",
+        fixed={"snapshots": "1"},
+        columns=["rho_post_err", "shock_position_err", "l1_rho_rel", "l1_u", "l1_p"],
+        options=list(SHOCK_OPTIONS), pick_res=200,
+        note="rho_post: mean density over 0.3 to 0.8 of the exact shock position; shock_position_err "
+             "relative to the exact position. A run that fails (the unlimited correction) is a row with "
+             "its error message.",
+    ),
+]
 for _p in PROBLEMS:
-    if not _p.key.startswith("W") and _p.options == [k for k, _, _ in OPTIONS]:
+    if not _p.key[0] in "WS" and _p.options == [k for k, _, _ in OPTIONS]:
         _p.options = list(BENCHMARK_OPTIONS)

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 from sphlua_run import deck_params, value_text
 
-from .problems import OPTIONS, OPTIONAL_PARAMS, COMMON_AXES
+from .problems import OPTIONS, OPTIONAL_PARAMS, COMMON_AXES, SINCE_ADDED
 
 
 @dataclass
@@ -39,7 +39,8 @@ fmt_value = value_text
 
 
 def run_name(params):
-    return "_".join(f"{k}-{params[k]}" for k in sorted(params))
+    """The directory name: every parameter but those at their SINCE_ADDED value."""
+    return "_".join(f"{k}-{params[k]}" for k in sorted(params) if SINCE_ADDED.get(k) != params[k])
 
 
 def plan(problem, exe, deck_path, out, quick, log):
@@ -95,6 +96,8 @@ def plan(problem, exe, deck_path, out, quick, log):
 def same_params(summary, params):
     got = summary.get("parameters", {})
     for k, v in params.items():
+        if k not in got and SINCE_ADDED.get(k) == v:
+            continue  # run before the deck had the parameter, with what this value does
         if k not in got:
             return False
         g = got[k]
