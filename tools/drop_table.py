@@ -20,8 +20,8 @@ OPTIONS = [
     ("AV, shock switch", ["av=true", "switch=shock"]),
     ("AV, Morris-Monaghan switch", ["av=true", "switch=morris-monaghan"]),
     ("AV, Balsara switch", ["av=true", "switch=balsara"]),
-    ("AV + correction (paper)", ["av=true", "correction=shaw-reid", "form=paper"]),
-    ("AV + correction, conservative", ["av=true", "correction=shaw-reid", "form=conservative"]),
+    ("AV + correction (paper)", ["av=true", "correction=shaw-reid", "form=paper", "limiter=none"]),
+    ("AV + correction, conservative", ["av=true", "correction=shaw-reid", "form=conservative", "limiter=none"]),
 ]
 COLUMNS = [("ke_recovery", "KE rigid", "{:.4f}"), ("ke_total_recovery", "KE flight mean", "{:.4f}"),
            ("rebound_velocity_err", "rebound v err", "{:+.4f}"), ("contact_time_err", "contact time err", "{:+.4f}"),

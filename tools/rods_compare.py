@@ -20,9 +20,11 @@ from sphlua_run import read_series
 VARIANTS = [
     ("AV off", ["av=false"]),
     ("AV (alpha = beta = 1)", ["correction=off"]),
-    ("AV + Shaw-Reid correction", ["correction=shaw-reid"]),
-    ("AV + correction, Shepard form", ["correction=shaw-reid", "form=shepard"]),
-    ("AV + correction, conservative form", ["correction=shaw-reid", "form=conservative"]),
+    ("AV + Shaw-Reid correction, no limiter", ["correction=shaw-reid", "limiter=none"]),
+    ("AV + correction, Shepard form, no limiter", ["correction=shaw-reid", "form=shepard", "limiter=none"]),
+    ("AV + correction, conservative form, no limiter", ["correction=shaw-reid", "form=conservative", "limiter=none"]),
+    ("AV + limited correction (the default)", ["correction=shaw-reid"]),
+    ("AV + limited correction, conservative form", ["correction=shaw-reid", "form=conservative"]),
     ("AV with Morris-Monaghan switch", ["correction=off", "switch=morris-monaghan"]),
 ]
 

@@ -26,8 +26,10 @@ VARIANTS = [
     ("AV (alpha 1, beta 2), hdx 2.5 [deck default]", []),
     ("AV, hdx 1.3 (the engine's default)", ["hdx=1.3"]),
     ("AV, equal mass", ["setup=equal-mass"]),
-    ("AV + correction (paper)", ["correction=shaw-reid", "form=paper"]),
-    ("AV + correction, conservative", ["correction=shaw-reid", "form=conservative"]),
+    ("AV + correction (paper), no limiter", ["correction=shaw-reid", "form=paper", "limiter=none"]),
+    ("AV + correction, conservative, no limiter", ["correction=shaw-reid", "form=conservative", "limiter=none"]),
+    ("AV + limited correction (paper) [the correction's default]", ["correction=shaw-reid", "form=paper"]),
+    ("AV + limited correction, conservative", ["correction=shaw-reid", "form=conservative"]),
     ("AV, Morris-Monaghan switch", ["switch=morris-monaghan"]),
 ]
 
