@@ -37,6 +37,15 @@ sphlua_deck_check("deck: rods without AV conserve energy and rebound" "rods_noav
 add_test(NAME "deck: rods --dry-run lists AV and correction passes" COMMAND sphlua ${RODS} --dry-run --out ${ROUT}/dry)
 set_tests_properties("deck: rods --dry-run lists AV and correction passes" PROPERTIES
   PASS_REGULAR_EXPRESSION "Monaghan AV.*\n(.*\n)*.*\\] correction: Shaw-Reid")
+# The correction's shock limiter is on by default: its pass after the EOS, the
+# correction smoothing the limited field; limiter=none lists neither.
+add_test(NAME "deck: rods --dry-run lists the correction's shock limiter" COMMAND sphlua ${RODS} --dry-run --out ${ROUT}/dry_lim)
+set_tests_properties("deck: rods --dry-run lists the correction's shock limiter" PROPERTIES
+  PASS_REGULAR_EXPRESSION "correction: shaw-reid, form paper, lambda 1, shock limiter \\(shock_xi 0.05\\)\n(.*\n)*.*\\] correction_limiter: .*\n(.*\n)*.*\\] correction: Shaw-Reid.*of the AV away from shocks")
+add_test(NAME "deck: rods --dry-run with limiter=none lists no limiter"
+  COMMAND sphlua ${RODS} limiter=none --dry-run --out ${ROUT}/dry_nolim)
+set_tests_properties("deck: rods --dry-run with limiter=none lists no limiter" PROPERTIES
+  FAIL_REGULAR_EXPRESSION "correction_limiter;away from shocks;shock_f" PASS_REGULAR_EXPRESSION "no shock limiter.*moves shocks")
 add_test(NAME "deck: rods --dry-run with AV off lists no AV or correction pass"
   COMMAND sphlua ${RODS} av=false --dry-run --out ${ROUT}/dry_noav)
 set_tests_properties("deck: rods --dry-run with AV off lists no AV or correction pass" PROPERTIES

@@ -28,6 +28,30 @@ add_test(NAME "deck: sod with AV alone within 1 % (L1 density, shock position)"
     "S.l1_rho_rel < 0.01" "abs(S.shock_position_err) < 0.01" "S.particles == 400" "S.t_final >= 0.2 * (1 - 1e-12)")
 set_tests_properties("deck: sod with AV alone within 1 % (L1 density, shock position)" PROPERTIES FIXTURES_REQUIRED sod_run)
 
+# The Shaw-Reid correction and Sod's shock (decks/sod.lua, 400 particles): with
+# its shock limiter (the default) the correction leaves the shock where AV
+# alone puts it, in both forms; without it (limiter=none, the paper's) the
+# shock lags. Measured: shock -0.32 % of the domain with the limiter in either
+# form, -0.29 % with AV alone, -1.62 % (paper form) without the limiter; L1
+# density error 0.90 % and 0.89 % (AV alone 0.88 %, 1.48 % without).
+foreach(form paper conservative)
+  add_test(NAME "deck: sod with the limited correction (${form}) runs"
+    COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/sod.lua correction=shaw-reid form=${form} snapshots=1 --out ${SOD_OUT}_${form})
+  set_tests_properties("deck: sod with the limited correction (${form}) runs" PROPERTIES FIXTURES_SETUP sod_${form})
+endforeach()
+add_test(NAME "deck: sod with the correction without its limiter runs"
+  COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/sod.lua correction=shaw-reid limiter=none snapshots=1 --out ${SOD_OUT}_unlimited)
+set_tests_properties("deck: sod with the correction without its limiter runs" PROPERTIES FIXTURES_SETUP sod_unlimited)
+add_test(NAME "deck: sod shock with the limited correction within 0.2 % of AV alone's (1.3 % off without the limiter)"
+  COMMAND ${SPHLUA_SYSTEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py
+    A=${SOD_OUT}/summary.json P=${SOD_OUT}_paper/summary.json C=${SOD_OUT}_conservative/summary.json
+    U=${SOD_OUT}_unlimited/summary.json
+    "abs(P.shock_position - A.shock_position) < 0.002" "abs(C.shock_position - A.shock_position) < 0.002"
+    "P.l1_rho_rel < 0.01" "C.l1_rho_rel < 0.01" "abs(P.shock_position_err) < 0.01" "abs(C.shock_position_err) < 0.01"
+    "abs(U.shock_position - A.shock_position) > 0.01" "U.l1_rho_rel > 0.012" "P.particles == 400")
+set_tests_properties("deck: sod shock with the limited correction within 0.2 % of AV alone's (1.3 % off without the limiter)"
+  PROPERTIES FIXTURES_REQUIRED "sod_run;sod_paper;sod_conservative;sod_unlimited")
+
 # decks/noh.lua at 100 particles (0.2 s): its exact post-shock state and its
 # metrics against tools/exact (check_noh.py), and the variable smoothing
 # length against the constant one. Measured (results/noh/): post-shock
@@ -50,6 +74,32 @@ add_test(NAME "deck: noh post-shock density within 1.5 % with variable h, closer
     "C.rho_post_err > 0.02" "abs(V.rho_post_err) < 0.5 * abs(C.rho_post_err)" "V.particles == 100")
 set_tests_properties("deck: noh post-shock density within 1.5 % with variable h, closer than with constant h"
   PROPERTIES FIXTURES_REQUIRED "noh_variable;noh_constant")
+
+# Noh's shock with the correction (100 particles, variable h): with its
+# limiter the post-shock density stays within 0.1 % of AV alone's (+0.55 %
+# paper form, +0.48 % conservative, +0.46 % AV alone) and the shock within
+# 0.2 % of its position; without it the conservative form gives +10 % (and
+# the paper form a negative density at step 721 of the 200-particle run).
+foreach(form paper conservative)
+  add_test(NAME "deck: noh with the limited correction (${form}) runs"
+    COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/noh.lua n=100 correction=shaw-reid form=${form} snapshots=1
+      --out ${NOH_OUT}/corrected_${form})
+  set_tests_properties("deck: noh with the limited correction (${form}) runs" PROPERTIES FIXTURES_SETUP noh_${form})
+endforeach()
+add_test(NAME "deck: noh with the conservative correction without its limiter runs"
+  COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/noh.lua n=100 correction=shaw-reid form=conservative limiter=none
+    snapshots=1 --out ${NOH_OUT}/unlimited)
+set_tests_properties("deck: noh with the conservative correction without its limiter runs" PROPERTIES FIXTURES_SETUP noh_unlimited)
+add_test(NAME "deck: noh post-shock density with the limited correction within 0.3 % of AV alone's (10 % off without)"
+  COMMAND ${SPHLUA_SYSTEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py
+    A=${NOH_OUT}/variable/summary.json P=${NOH_OUT}/corrected_paper/summary.json
+    C=${NOH_OUT}/corrected_conservative/summary.json U=${NOH_OUT}/unlimited/summary.json
+    "abs(P.rho_post - A.rho_post) < 0.003 * A.rho_post" "abs(C.rho_post - A.rho_post) < 0.003 * A.rho_post"
+    "abs(P.shock_position - A.shock_position) < 0.005 * A.shock_position_exact"
+    "abs(C.shock_position - A.shock_position) < 0.005 * A.shock_position_exact"
+    "U.rho_post_err > 0.05")
+set_tests_properties("deck: noh post-shock density with the limited correction within 0.3 % of AV alone's (10 % off without)"
+  PROPERTIES FIXTURES_REQUIRED "noh_variable;noh_paper;noh_conservative;noh_unlimited")
 
 # decks/sedov.lua at 50 x 50 particles (2 s): xi0 and the exact radius
 # against tools/exact (check_sedov.py), and the shock radius. Measured: +2.4 %
