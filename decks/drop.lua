@@ -32,6 +32,7 @@ local p = sph.params{
   switch = "none",         -- "none" | "morris-monaghan" | "balsara" | "shock"
   alpha_min = 0.1,
   correction = "off", lambda = 1.0, form = "paper",
+  limiter = "shock", limiter_xi = 0.05,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
   artificial_stress = 0.0,   -- eps; 0 = off (dim > 1: needs the strength the deck gives)
   integrator = "leapfrog",
   lattice = "cubic",       -- "cubic" (square in 2-D) | "hexagonal" (2-D) | "fcc" | "hcp" (3-D) | "shells" (round surface)
@@ -132,7 +133,8 @@ local sim = sph.simulation{
   kernel = p.kernel ~= "cubic-spline" and p.kernel or nil,
   t_end = t_end,
   viscosity = p.av and { alpha = p.alpha, beta = p.beta, switch = p.switch, alpha_min = p.alpha_min } or false,
-  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form },
+  correction = p.correction == "off" and "off" or { kind = p.correction, lambda = p.lambda, form = p.form,
+                                                    limiter = p.limiter, shock_xi = p.limiter_xi },
   artificial_stress = p.artificial_stress > 0 and { eps = p.artificial_stress, n = 4 } or false,
   output = { every = t_end / p.snapshots },
 }

@@ -90,12 +90,16 @@ void read_correction(OptionReader& opt, CorrectionSpec& c) {
         c.lambda = t.number("lambda", c.lambda, Range::positive());
         c.form = t.choice("form", kCorrectionFormWords)
                      .value_or(c.form);
+        c.limiter = t.choice("limiter", kCorrectionLimiterWords)
+                        .value_or(c.limiter);
+        c.shock_xi = t.number("shock_xi", c.shock_xi, Range::positive());
       }
       t.finish();
       return;
     }
     default:
-      opt.fail("correction", "must be 'off', 'shaw-reid' or a table { kind = 'shaw-reid', lambda = 1, form = 'paper' }");
+      opt.fail("correction", "must be 'off', 'shaw-reid' or a table { kind = 'shaw-reid', lambda = 1, form = 'paper', "
+                             "limiter = 'shock' }");
   }
 }
 

@@ -5,11 +5,12 @@ compares with the reference and with the peer (PySPH), and writes tables,
 plots and a summary.
 
   tools/study.py [--quick] [--problems P1,P2,...] [--build build] [--out results/study]
-                 [--jobs 1] [--force] [--peer read|run|none] [--no-peer]
+                 [--jobs 1] [--force] [--cached] [--peer read|run|none] [--no-peer]
 
 Per problem: OUT/<P>/{runs.csv, table.md, pareto.png[, history.png]} and the
 runs in OUT/<P>/runs/ (a run whose summary.json matches its parameters is not
-run again; --force reruns). OUT/README.md indexes everything; OUT/summary.md
+run again; --force reruns; --cached runs nothing and writes the tables and the
+index from the runs already there). OUT/README.md indexes everything; OUT/summary.md
 gives the headline figures and the advice per problem.
 Problems are declared in tools/studylib/problems.py; one whose deck is missing
 is skipped. Peers: 'read' (default) uses peer summaries already in OUT/<P>/peer/
@@ -37,6 +38,7 @@ def main(argv=None):
     ap.add_argument("--out", default=None, help="output folder (default results/study, or results/study_quick)")
     ap.add_argument("--jobs", type=int, default=1, help="runs in parallel (default 1)")
     ap.add_argument("--force", action="store_true", help="rerun runs that are cached")
+    ap.add_argument("--cached", action="store_true", help="run nothing: tables and index from the cached runs")
     ap.add_argument("--peer", choices=["read", "run", "none"], default="read")
     ap.add_argument("--no-peer", action="store_true", help="same as --peer none")
     a = ap.parse_args(argv)
@@ -66,7 +68,14 @@ def main(argv=None):
         if not runs:
             skipped.append((problem, "the deck lacks the resolution parameter"))
             continue
-        runner.run_all(exe, deck, runs, a.jobs, a.force, log)
+        if a.cached:
+            runs = [r for r in runs if runner.load_cached(r)]
+            log(f"  {len(runs)} cached runs (--cached: nothing run)")
+            if not runs:
+                skipped.append((problem, "no cached runs"))
+                continue
+        else:
+            runner.run_all(exe, deck, runs, a.jobs, a.force, log)
         rows = report.build_rows(problem, runs)
         peer_rows = peerlib.rows(problem, out, peer_mode, a.quick, log)
         report.peer_errors(problem, peer_rows, rows)

@@ -51,10 +51,16 @@ std::string describe_scene(const SceneDescription& d) {
     o << "off\n";
   }
   o << "correction: ";
-  if (!fields.correction) o << "off\n";
-  else o << "shaw-reid, form "
-         << word_of(kCorrectionFormWords, scene.correction.form)
-         << ", lambda " << scene.correction.lambda << "\n";
+  if (!fields.correction) {
+    o << "off\n";
+  } else {
+    const CorrectionSpec& c = scene.correction;
+    o << "shaw-reid, form "
+      << word_of(kCorrectionFormWords, c.form)
+      << ", lambda " << c.lambda;
+    if (c.limiter == CorrectionLimiter::Shock) o << ", limiter shock (shock_xi " << c.shock_xi << ")\n";
+    else o << ", limiter none (gives back the AV at shocks too: it moves shocks)\n";
+  }
   o << "contact: "
     << word_of(kContactWords, scene.contact)
     << (scene.bodies.size() > 1 ? "" : " (one body: no inter-body pairs)") << "\n";

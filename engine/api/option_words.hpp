@@ -27,6 +27,8 @@ inline constexpr OptionWord<CorrectionKind> kCorrectionWords[] = {{"off", Correc
 inline constexpr OptionWord<CorrectionForm> kCorrectionFormWords[] = {{"paper", CorrectionForm::Paper},
                                                                       {"shepard", CorrectionForm::Shepard},
                                                                       {"conservative", CorrectionForm::Conservative}};
+inline constexpr OptionWord<CorrectionLimiter> kCorrectionLimiterWords[] = {{"shock", CorrectionLimiter::Shock},
+                                                                            {"none", CorrectionLimiter::None}};
 inline constexpr OptionWord<ContactMode> kContactWords[] = {{"compression-only", ContactMode::CompressionOnly},
                                                             {"continuum", ContactMode::Continuum}};
 inline constexpr OptionWord<PlaneKind> kPlaneKindWords[] = {

@@ -26,6 +26,7 @@ TEST_CASE("option words: one word per enumerated value, none twice", "[options]"
   check_table(kAvSwitchWords, {AvSwitch::None, AvSwitch::MorrisMonaghan, AvSwitch::Balsara, AvSwitch::Shock});
   check_table(kCorrectionWords, {CorrectionKind::Off, CorrectionKind::ShawReid});
   check_table(kCorrectionFormWords, {CorrectionForm::Paper, CorrectionForm::Shepard, CorrectionForm::Conservative});
+  check_table(kCorrectionLimiterWords, {CorrectionLimiter::None, CorrectionLimiter::Shock});
   check_table(kContactWords, {ContactMode::CompressionOnly, ContactMode::Continuum});
   check_table(kPlaneKindWords, {PlaneKind::Wall, PlaneKind::Bonded, PlaneKind::Symmetry});
   check_table(kPlaneSlipWords, {PlaneSlip::Free, PlaneSlip::NoSlip});

@@ -5,6 +5,7 @@ import csv
 import glob
 import math
 import os
+import re
 
 from sphlua_run import read_series, series_file  # noqa: F401 (plots.py takes them from here)
 
@@ -43,6 +44,12 @@ def error_of(problem, q, ref):
     return abs(q / ref - 1) if ref != 0 else None
 
 
+def deck_relative(message):
+    """An error message's deck path as the tree names it (decks/X.lua), not
+    the absolute path of the checkout that ran it."""
+    return re.sub(r"/\S*/(decks/[\w.-]+\.lua)", r"\1", message)
+
+
 def build_rows(problem, runs):
     """One dict per run: the metrics, the error against the reference, the costs."""
     rows = []
@@ -61,7 +68,7 @@ def build_rows(problem, runs):
         passes = s.get("pass_time_s", {}) or {}
         row = {"problem": problem.key, "option": r.option, "option_label": OPTION_LABEL[r.option],
                "variant": r.variant_text, "res": r.res, "dx": problem.dx(r.res, r.params),
-               "ok": ok, "status": ("ok" if ok else (s.get("error") or f"exit {r.returncode}")).splitlines()[0][:120],
+               "ok": ok, "status": ("ok" if ok else deck_relative(s.get("error") or f"exit {r.returncode}")).splitlines()[0][:120],
                "particles": s.get("particles"), "steps": s.get("steps"), "wall_s": wall, "cpu_s": r.cpu_s,
                "psps_wall": s.get("particle_steps_per_second"),
                "psps_cpu": (s["particles"] * s["steps"] / r.cpu_s) if ok and r.cpu_s else None,
