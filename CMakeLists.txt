@@ -23,9 +23,9 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 reports false positives inside Eigen's fixed-size expression
   # templates (maybe-uninitialized, dangling-pointer on temporaries), and
   # inside libstdc++'s own std::string concatenation at -O3 (restrict,
-  # stringop-overflow, array-bounds: sizes near 2^63 on a path the length
+  # stringop-overflow/-overread, array-bounds: sizes near 2^63 on a path the length
   # check excludes).
-  add_compile_options(-Wno-maybe-uninitialized -Wno-dangling-pointer -Wno-restrict -Wno-stringop-overflow -Wno-array-bounds)
+  add_compile_options(-Wno-maybe-uninitialized -Wno-dangling-pointer -Wno-restrict -Wno-stringop-overflow -Wno-stringop-overread -Wno-array-bounds)
 endif()
 # Code whose speed does not matter (the command line, the test harness, the
 # Python wrapper: the engine's work is in the libraries) builds at -O1,
