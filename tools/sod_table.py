@@ -10,16 +10,11 @@ Each row's metrics are the deck's own (its Lua Riemann solver; checked
 against tools/exact by tests/regression/check_sod.py). Writes OUT/table.md
 and OUT/runs.csv; runs live in OUT/runs/<name>/ (a run with a summary.json
 is not run again; only summary.json is kept in git)."""
-import argparse
-import csv
-import os
 import sys
-import time
 
 import sphlua_run
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DECK = "decks/sod.lua"  # run from ROOT: summary.json names the deck relative to the tree
+DECK = "decks/sod.lua"  # relative to the tree, where the runs start: summary.json names it so
 
 # label, deck parameters
 VARIANTS = [
@@ -34,42 +29,25 @@ VARIANTS = [
 ]
 
 
+PREAMBLE = ("decks/sod.lua (gamma 1.4, (1, 0, 1) | (0.125, 0, 0.1), t = 0.2, equal spacing unless noted, "
+            "mirror walls at the tube's ends). L1 errors are volume-weighted means over the tube [-0.5, 0.5]; the "
+            "density's is relative to the left state (rho = 1), the others are absolute. Shock position error over "
+            "the domain length (1). Order: observed order of the L1 density error from the resolution above. "
+            "Target at n = 400: L1 density < 1 %, |shock error| < 1 %.")
+COLUMNS = [
+    ("L1 rho / rho_L", lambda r: f"{100 * r['l1_rho_rel']:.3f} %"),
+    ("L1 u", lambda r: f"{r['l1_u']:.4f}"),
+    ("L1 p", lambda r: f"{r['l1_p']:.4f}"),
+    ("shock error / L", lambda r: f"{100 * r['shock_position_err']:+.3f} %"),
+    ("order", sphlua_run.order_text),
+]
+
+
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "sphlua"))
-    ap.add_argument("--out", default=os.path.join(ROOT, "results", "sod"))
-    ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--n", default="200,400,800,1600")
-    a, extra = ap.parse_known_args(argv)
-    a.exe, a.out = os.path.abspath(a.exe), os.path.abspath(a.out)  # the runs start in ROOT
-    ns = [int(x) for x in a.n.split(",")]
-    rows = sphlua_run.resolution_study(a.exe, DECK, a.out, VARIANTS, ns, ("l1_rho_rel", "l1_u", "l1_p", "shock_position_err"), extra, a.jobs)
-    cols = ["variant", "n", "ok", "l1_rho_rel", "l1_u", "l1_p", "shock_position_err", "order", "steps", "wall_s", "command"]
-    with open(os.path.join(a.out, "runs.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
-    L = ["# Sod's shock tube: errors against the exact solution", "",
-         f"Made by `tools/sod_table.py` on {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}"
-         + (f" (extra: {' '.join(extra)})" if extra else "") + ". decks/sod.lua (gamma 1.4, (1, 0, 1) | "
-         "(0.125, 0, 0.1), t = 0.2, equal spacing unless noted, mirror walls at the tube's ends). L1 errors are "
-         "volume-weighted means over the tube [-0.5, 0.5]; the density's is relative to the left state "
-         "(rho = 1), the others are absolute. Shock position error over the domain length (1). Order: "
-         "observed order of the L1 density error from the resolution above. Target at n = 400: L1 density "
-         "< 1 %, |shock error| < 1 %.", "",
-         "| variant | n | L1 rho / rho_L | L1 u | L1 p | shock error / L | order |", "|---|---|---|---|---|---|---|"]
-    for r in rows:
-        if not r["ok"]:
-            L.append(f"| {r['variant']} | {r['n']} | failed: {r['error'][:80]} | | | | |")
-            continue
-        o = f"{r['order']:.2f}" if "order" in r else "-"
-        L.append(f"| {r['variant']} | {r['n']} | {100 * r['l1_rho_rel']:.3f} % | {r['l1_u']:.4f} | {r['l1_p']:.4f} | "
-                 f"{100 * r['shock_position_err']:+.3f} % | {o} |")
-    L += ["", "Commands:", ""] + [f"    {r['command']}" for r in rows]
-    with open(os.path.join(a.out, "table.md"), "w") as f:
-        f.write("\n".join(L) + "\n")
-    print(f"wrote {a.out}/table.md and runs.csv")
-    return 0
+    return sphlua_run.resolution_table(
+        argv, __doc__, DECK, "results/sod", "200,400,800,1600", VARIANTS,
+        ("l1_rho_rel", "l1_u", "l1_p", "shock_position_err"),
+        "Sod's shock tube: errors against the exact solution", PREAMBLE, COLUMNS)
 
 
 if __name__ == "__main__":

@@ -143,3 +143,51 @@ def resolution_study(exe, deck, out, variants, ns, metrics, extra=(), jobs=2):
         for lo, hi in zip(mine, mine[1:]):
             hi["order"] = math.log(lo["l1_rho_rel"] / hi["l1_rho_rel"]) / math.log(hi["n"] / lo["n"])
     return rows
+
+
+def resolution_table(argv, doc, deck, out_default, n_default, variants, metrics, title, preamble, columns):
+    """The command line and the output of a tool that runs `deck` over
+    resolution and variants (resolution_study): OUT/runs.csv with every
+    row, OUT/table.md with `title`, a line saying which tool made it when,
+    `preamble` (what the problem is, what each column means), and one table
+    row per run from `columns`, (heading, row -> text) pairs after the
+    variant and n (a failed run's row says why), then every run's command."""
+    import argparse
+    import sys
+    import time
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "sphlua"))
+    ap.add_argument("--out", default=os.path.join(ROOT, out_default))
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--n", default=n_default)
+    a, extra = ap.parse_known_args(argv)
+    a.exe, a.out = os.path.abspath(a.exe), os.path.abspath(a.out)  # the runs start in ROOT
+    ns = [int(x) for x in a.n.split(",")]
+    rows = resolution_study(a.exe, deck, a.out, variants, ns, metrics, extra, a.jobs)
+    fields = ["variant", "n", "ok", *metrics, "order", "steps", "wall_s", "command"]
+    with open(os.path.join(a.out, "runs.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    tool = os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)
+    made = (f"Made by `{tool}` on {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}"
+            + (f" (extra: {' '.join(extra)})" if extra else "") + ". ")
+    L = [f"# {title}", "", made + preamble, "",
+         "| variant | n | " + " | ".join(h for h, _ in columns) + " |",
+         "|---|---|" + "---|" * len(columns)]
+    for r in rows:
+        if r["ok"]:
+            cells = [cell(r) for _, cell in columns]
+        else:
+            cells = [f"failed: {r['error'][:80]}"] + [""] * (len(columns) - 1)
+        L.append(f"| {r['variant']} | {r['n']} | " + " | ".join(cells) + " |")
+    L += ["", "Commands:", ""] + [f"    {r['command']}" for r in rows]
+    with open(os.path.join(a.out, "table.md"), "w") as f:
+        f.write("\n".join(L) + "\n")
+    print(f"wrote {a.out}/table.md and runs.csv")
+    return 0
+
+
+def order_text(row):
+    """The observed order of a resolution_study row, or '-' for the coarsest."""
+    return f"{row['order']:.2f}" if "order" in row else "-"
