@@ -23,6 +23,7 @@ include(CMakePackageConfigHelpers)
 # resolve the same in the source tree and in the installed one.
 set(SPHLUA_PUBLIC_ENGINE_HEADERS
   api/scene.hpp
+  api/run_stats_fields.hpp
   api/simulation.hpp
   geometry/shape.hpp
   models/parameters.hpp

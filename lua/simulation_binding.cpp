@@ -2,9 +2,11 @@
 // on_step (hooks.cpp), run, series, state, report.
 #include <cctype>
 #include <filesystem>
+#include <type_traits>
 
 #include <fmt/format.h>
 
+#include "api/run_stats_fields.hpp"
 #include "bindings.hpp"
 #include "boundary.hpp"
 #include "context.hpp"
@@ -465,27 +467,24 @@ int body_tostring(lua_State* L) {
 }  // namespace
 
 void push_stats(lua_State* L, const RunStats& s) {
-  lua_createtable(L, 0, 8);
-  lua_pushnumber(L, s.wall_time_s);
-  lua_setfield(L, -2, "wall_time_s");
-  lua_pushinteger(L, static_cast<lua_Integer>(s.steps));
-  lua_setfield(L, -2, "steps");
-  lua_pushinteger(L, static_cast<lua_Integer>(s.particles));
-  lua_setfield(L, -2, "particles");
-  lua_pushnumber(L, s.particle_steps_per_second);
-  lua_setfield(L, -2, "particle_steps_per_second");
-  lua_pushnumber(L, s.pair_interactions_per_second);
-  lua_setfield(L, -2, "pair_interactions_per_second");
-  lua_pushnumber(L, s.t_final);
-  lua_setfield(L, -2, "t_final");
-  lua_pushstring(L, s.stop_reason.c_str());
-  lua_setfield(L, -2, "stop_reason");
-  lua_createtable(L, 0, static_cast<int>(s.pass_time_s.size()));
-  for (const auto& [pass, seconds] : s.pass_time_s) {
-    lua_pushnumber(L, seconds);
-    lua_setfield(L, -2, pass.c_str());
-  }
-  lua_setfield(L, -2, "pass_time_s");
+  lua_createtable(L, 0, 14);
+  visit_run_stats(s, [L](const char* name, const auto& value) {
+    using T = std::decay_t<decltype(value)>;
+    if constexpr (std::is_same_v<T, std::string>) {
+      lua_pushstring(L, value.c_str());
+    } else if constexpr (std::is_integral_v<T>) {
+      lua_pushinteger(L, static_cast<lua_Integer>(value));
+    } else if constexpr (std::is_floating_point_v<T>) {
+      lua_pushnumber(L, value);
+    } else {  // pass_time_s: pass name -> seconds
+      lua_createtable(L, 0, static_cast<int>(value.size()));
+      for (const auto& [pass, seconds] : value) {
+        lua_pushnumber(L, seconds);
+        lua_setfield(L, -2, pass.c_str());
+      }
+    }
+    lua_setfield(L, -2, name);
+  });
 }
 
 SimState& building_simulation(lua_State* L, const char* method, const char* too_late, const char* usage) {

@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <sphlua/api/run_stats_fields.hpp>
 #include <sphlua/deck.hpp>
 
 #include <memory>
@@ -101,15 +102,7 @@ py::dict series_dict(const std::map<std::string, sphlua::Series>& all) {
 
 py::dict stats_dict(const sphlua::RunStats& s) {
   py::dict d;
-  d["wall_time_s"] = s.wall_time_s;
-  d["steps"] = s.steps;
-  d["particles"] = s.particles;
-  d["t_final"] = s.t_final;
-  d["stop_reason"] = s.stop_reason;
-  d["threads"] = s.threads;
-  d["particle_steps_per_second"] = s.particle_steps_per_second;
-  d["neighbour_rebuilds"] = s.neighbour_rebuilds;
-  d["pass_time_s"] = s.pass_time_s;
+  sphlua::visit_run_stats(s, [&](const char* name, const auto& value) { d[name] = value; });
   return d;
 }
 

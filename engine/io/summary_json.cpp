@@ -1,5 +1,7 @@
 #include "io/summary_json.hpp"
 
+#include "api/run_stats_fields.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <stdexcept>
@@ -7,17 +9,8 @@
 namespace sphlua {
 
 std::string run_stats_json(const RunStats& stats, int indent) {
-  nlohmann::json j;
-  j["wall_time_s"] = stats.wall_time_s;
-  j["steps"] = stats.steps;
-  j["particles"] = stats.particles;
-  j["particle_steps_per_second"] = stats.particle_steps_per_second;
-  j["pair_interactions_per_second"] = stats.pair_interactions_per_second;
-  j["neighbour_rebuilds"] = stats.neighbour_rebuilds;
-  j["t_final"] = stats.t_final;
-  j["stop_reason"] = stats.stop_reason;
-  j["pass_time_s"] = nlohmann::json::object();
-  for (const auto& [pass, secs] : stats.pass_time_s) j["pass_time_s"][pass] = secs;
+  nlohmann::json j = nlohmann::json::object();
+  visit_run_stats(stats, [&](const char* name, const auto& value) { j[name] = value; });
   // replace: a stop reason from a hook may carry invalid UTF-8; don't throw at the end of a run.
   return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
