@@ -145,6 +145,23 @@ assert(stats.stop_reason == "enough", stats.stop_reason)
   CHECK(o.record.metrics.at("steps") == 2);
 }
 
+TEST_CASE("sim:run() returns every figure of the engine's RunStats, by the names of its list", "[hooks]") {
+  const auto o = run_text("stats.lua", std::string(bar_1d) + R"(
+local stats = sim:run()
+for _, key in ipairs{ "wall_time_s", "steps", "steps_run", "first_step", "particles", "particle_steps_per_second",
+                      "pair_interactions_per_second", "t_final", "stop_reason", "threads", "neighbour_rebuilds",
+                      "cumulative_neighbour_rebuilds", "cumulative_wall_time_s", "pass_time_s" } do
+  assert(stats[key] ~= nil, "sim:run() lacks " .. key)
+end
+assert(math.type(stats.steps) == "integer" and math.type(stats.threads) == "integer")
+assert(stats.steps_run == stats.steps and stats.first_step == 0)
+assert(type(stats.pass_time_s) == "table" and type(stats.stop_reason) == "string")
+sim:report("threads", stats.threads)
+)");
+  REQUIRE(o.ok);
+  CHECK(o.record.metrics.at("threads") >= 1);
+}
+
 TEST_CASE("on_step options are checked", "[hooks]") {
   CHECK_THAT(failure(run_text("every.lua", std::string(bar_1d) + "sim:on_step{ every = 0, function() end }\n")),
              Contains("every.lua:5: sim:on_step: option 'every' must be >= 1, got 0"));
