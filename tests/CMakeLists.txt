@@ -4,12 +4,17 @@ include(Catch)
 # Catch2's runner, shared by both test executables.
 add_library(catch_main OBJECT catch_main.cpp)
 target_link_libraries(catch_main PUBLIC Catch2::Catch2)
-sphlua_optimise_lightly(catch_main)
+# The runner only parses options and prints: unoptimised, it compiles in three
+# quarters of the time of -O1.
+target_compile_options(catch_main PRIVATE $<$<CONFIG:Release>:-O0>)
 
 # Engine unit and physics tests: Catch2, one ctest entry per TEST_CASE.
 file(GLOB SPHLUA_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unit_tests ${SPHLUA_UNIT_TESTS})
 target_link_libraries(unit_tests PRIVATE sphlua_engine hdf5::hdf5 catch_main)
+# The tests' own code, the pair-loop templates they instantiate included,
+# builds at -O1: a third less compile time, and its speed does not matter.
+sphlua_optimise_lightly(unit_tests)
 catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" LABELS fast)
 # Catch2's single header and Eigen are most of each test file's compile
 # time: parsed once per target.
