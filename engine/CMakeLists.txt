@@ -78,9 +78,13 @@ endforeach()
 # The batched kernel (kernels/kernel_batch.cpp) selects between the two
 # pieces of the cubic spline; GCC speculates the piece not taken (vectorises
 # the loop) only when floating-point operations may not trap. The engine
-# installs no trap handlers, and the values are the same.
+# installs no trap handlers, and the values are the same. The file does not
+# use the precompiled header: GCC takes a unit's optimisation options from
+# the header it loads, so with it the flag is silently lost (the loop stays
+# scalar, 2.5x the instructions, and the neighbour search a third slower).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(kernels/kernel_batch.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+  set_source_files_properties(kernels/kernel_batch.cpp PROPERTIES
+    COMPILE_OPTIONS -fno-trapping-math SKIP_PRECOMPILE_HEADERS ON)
 endif()
 
 # The architecture rule "the engine knows nothing of Lua", enforced at configure time.
