@@ -10,6 +10,7 @@
 --   sphlua decks/noh.lua                        200 particles, variable h
 --   sphlua decks/noh.lua smoothing=constant     h = hdx dx throughout
 --   sphlua decks/noh.lua n=800 gamma=1.4
+--   sphlua decks/noh.lua n=100 levels=4         100 to 800: observed orders in summary.json
 --   sphlua decks/noh.lua correction=shaw-reid form=conservative   with its shock limiter (the default)
 --
 -- Why variable h (docs/smoothing.md): the shock compresses the gas 4 times,
@@ -59,84 +60,114 @@ local p = sph.params{
   integrator = "leapfrog",
   continuity = "mass",      -- | "volume"
   snapshots = 4,
+  levels = 1,               -- k > 1: also at 2n, 4n, ..., 2^(k-1) n, and the observed orders
 }
 
 local L = 1.0
-local dx = L / p.n
-local sim = sph.simulation{
-  dim = 1, name = "noh",
-  integrator = p.integrator, hdx = p.hdx, cfl = p.cfl, t_end = p.t_end,
-  smoothing = p.smoothing,
-  continuity = p.continuity,
-  viscosity = p.av and { alpha = p.alpha, beta = p.beta, switch = p.switch } or false,
-  correction = p.correction == "off" and "off" or { kind = p.correction, form = p.form, limiter = p.limiter, shock_xi = p.limiter_xi },
-  output = { every = p.t_end / p.snapshots },
-}
 local gas = sph.material{ name = "gas", rho0 = p.rho0, eos = { kind = "ideal-gas", gamma = p.gamma } }
-sim:body{ name = "gas", material = gas, dx = dx, shape = sph.segment{ from = 0, to = L },
-          velocity = { -p.u0 }, rho = p.rho0, e = 0 }
-sim:plane{ name = "wall", point = { 0 }, normal = { 1 } }
+if p.levels < 1 or p.levels ~= math.floor(p.levels) then error("levels: a whole number of resolutions, 1 or more") end
 
-sim:run()
+-- One run at n particles, as the simulation `name`: its metrics.
+local function solve(n, name)
+  local dx = L / n
+  local sim = sph.simulation{
+    dim = 1, name = name,
+    integrator = p.integrator, hdx = p.hdx, cfl = p.cfl, t_end = p.t_end,
+    smoothing = p.smoothing,
+    continuity = p.continuity,
+    viscosity = p.av and { alpha = p.alpha, beta = p.beta, switch = p.switch } or false,
+    correction = p.correction == "off" and "off" or { kind = p.correction, form = p.form, limiter = p.limiter, shock_xi = p.limiter_xi },
+    output = { every = p.t_end / p.snapshots },
+  }
+  sim:body{ name = "gas", material = gas, dx = dx, shape = sph.segment{ from = 0, to = L },
+            velocity = { -p.u0 }, rho = p.rho0, e = 0 }
+  sim:plane{ name = "wall", point = { 0 }, normal = { 1 } }
 
--- The exact solution (planar: no geometric compression ahead of the shock).
-local g = p.gamma
-local D = 0.5 * (g - 1) * p.u0
-local rho2 = p.rho0 * (g + 1) / (g - 1)
-local e2 = 0.5 * p.u0 ^ 2
-local p2 = (g - 1) * rho2 * e2
-local function exact(x, t)
-  if x < D * t then return rho2, 0, p2 end
-  return p.rho0, -p.u0, 0
+  sim:run()
+
+  -- The exact solution (planar: no geometric compression ahead of the shock).
+  local g = p.gamma
+  local D = 0.5 * (g - 1) * p.u0
+  local rho2 = p.rho0 * (g + 1) / (g - 1)
+  local e2 = 0.5 * p.u0 ^ 2
+  local p2 = (g - 1) * rho2 * e2
+  local function exact(x, t)
+    if x < D * t then return rho2, 0, p2 end
+    return p.rho0, -p.u0, 0
+  end
+
+  local final = sim:state()
+  local t = final.time
+  local x, rho, u, pr, m = final:values("x"), final:values("rho"), final:values("vx"), final:values("p"), final:values("m")
+  local xs_exact = D * t
+  local l1 = { rho = 0, u = 0, p = 0 }
+  local vol, plateau_m, plateau_v = 0, 0, 0
+  for i = 1, #x do
+    local v = m[i] / rho[i]
+    if x[i] <= 2 * xs_exact then
+      local re, ue, pe = exact(x[i], t)
+      vol = vol + v
+      l1.rho = l1.rho + v * math.abs(rho[i] - re)
+      l1.u = l1.u + v * math.abs(u[i] - ue)
+      l1.p = l1.p + v * math.abs(pr[i] - pe)
+    end
+    if x[i] >= 0.3 * xs_exact and x[i] <= 0.8 * xs_exact then
+      plateau_m = plateau_m + m[i]
+      plateau_v = plateau_v + v
+    end
+  end
+  for k, v in pairs(l1) do l1[k] = v / vol end
+  local rho_post = plateau_m / plateau_v
+
+  -- Shock: the outermost crossing of the mid level, interpolated.
+  local order = {}
+  for i = 1, #x do order[i] = i end
+  table.sort(order, function(a, b) return x[a] < x[b] end)
+  local level = 0.5 * (p.rho0 + rho2)
+  local shock = nil
+  for k = #order - 1, 1, -1 do
+    local i, j = order[k], order[k + 1]
+    if rho[i] >= level then
+      shock = x[i] + (rho[i] - level) / (rho[i] - rho[j]) * (x[j] - x[i])
+      break
+    end
+  end
+
+  return sim, {
+    t = t,
+    rho_post = rho_post,
+    rho_post_exact = rho2,
+    rho_post_err = rho_post / rho2 - 1,
+    p_post_exact = p2,
+    shock_position = shock or 0 / 0,
+    shock_position_exact = xs_exact,
+    shock_position_err = shock and (shock - xs_exact) / xs_exact or 0 / 0,
+    l1_rho = l1.rho,
+    l1_rho_rel = l1.rho / rho2,
+    l1_u = l1.u,
+    l1_p = l1.p,
+    dx = dx,
+  }
 end
 
-local final = sim:state()
-local t = final.time
-local x, rho, u, pr, m = final:values("x"), final:values("rho"), final:values("vx"), final:values("p"), final:values("m")
-local xs_exact = D * t
-local l1 = { rho = 0, u = 0, p = 0 }
-local vol, plateau_m, plateau_v = 0, 0, 0
-for i = 1, #x do
-  local v = m[i] / rho[i]
-  if x[i] <= 2 * xs_exact then
-    local re, ue, pe = exact(x[i], t)
-    vol = vol + v
-    l1.rho = l1.rho + v * math.abs(rho[i] - re)
-    l1.u = l1.u + v * math.abs(u[i] - ue)
-    l1.p = l1.p + v * math.abs(pr[i] - pe)
+-- levels > 1: the same problem at 2n, 4n, ...; each finer level's metrics
+-- carry the suffix _n<N> (l1_rho_n400), and order_<metric> is the observed
+-- order log2(err(n/2) / err(n)) of the L1 errors and the magnitudes of
+-- the post-shock density and shock position errors, between the last two
+-- levels (with the suffix, between each level and the one before).
+local ordered = { "l1_rho", "l1_u", "l1_p", "rho_post_err", "shock_position_err" }
+local previous
+for k = 0, p.levels - 1 do
+  local n = math.floor(p.n) * (1 << k)
+  local sim, r = solve(n, k == 0 and "noh" or "noh_n" .. n)
+  local suffix = k == 0 and "" or "_n" .. n
+  for key, value in pairs(r) do sim:report(key .. suffix, value) end
+  if previous then
+    for _, key in ipairs(ordered) do
+      local order = math.log(math.abs(previous[key]) / math.abs(r[key]), 2)
+      sim:report("order_" .. key .. suffix, order)
+      if k == p.levels - 1 then sim:report("order_" .. key, order) end
+    end
   end
-  if x[i] >= 0.3 * xs_exact and x[i] <= 0.8 * xs_exact then
-    plateau_m = plateau_m + m[i]
-    plateau_v = plateau_v + v
-  end
+  previous = r
 end
-for k, v in pairs(l1) do l1[k] = v / vol end
-local rho_post = plateau_m / plateau_v
-
--- Shock: the outermost crossing of the mid level, interpolated.
-local order = {}
-for i = 1, #x do order[i] = i end
-table.sort(order, function(a, b) return x[a] < x[b] end)
-local level = 0.5 * (p.rho0 + rho2)
-local shock = nil
-for k = #order - 1, 1, -1 do
-  local i, j = order[k], order[k + 1]
-  if rho[i] >= level then
-    shock = x[i] + (rho[i] - level) / (rho[i] - rho[j]) * (x[j] - x[i])
-    break
-  end
-end
-
-sim:report("t", t)
-sim:report("rho_post", rho_post)
-sim:report("rho_post_exact", rho2)
-sim:report("rho_post_err", rho_post / rho2 - 1)
-sim:report("p_post_exact", p2)
-sim:report("shock_position", shock or 0 / 0)
-sim:report("shock_position_exact", xs_exact)
-sim:report("shock_position_err", shock and (shock - xs_exact) / xs_exact or 0 / 0)
-sim:report("l1_rho", l1.rho)
-sim:report("l1_rho_rel", l1.rho / rho2)
-sim:report("l1_u", l1.u)
-sim:report("l1_p", l1.p)
-sim:report("dx", dx)

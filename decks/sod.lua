@@ -9,6 +9,7 @@
 --
 --   sphlua decks/sod.lua                     400 particles, AV alpha = 1, beta = 2
 --   sphlua decks/sod.lua n=800               finer
+--   sphlua decks/sod.lua levels=3            400, 800, 1600: observed orders in summary.json
 --   sphlua decks/sod.lua correction=shaw-reid                  with its shock limiter (the default)
 --   sphlua decks/sod.lua correction=shaw-reid limiter=none     without: the shock lags 1.6 % of the tube
 --
@@ -67,31 +68,12 @@ local p = sph.params{
   integrator = "leapfrog",
   continuity = "volume",    -- | "mass"
   snapshots = 4,
+  levels = 1,               -- k > 1: also at 2n, 4n, ..., 2^(k-1) n, and the observed orders
 }
 
 local L = 1.0
--- equal spacing: n/2 particles a side; equal mass: the particle count of a
--- side in proportion to its mass (rounded), so m_left = m_right to 1 %
-local n_left = p.setup == "equal-mass" and math.floor(p.n * p.rho_l / (p.rho_l + p.rho_r) + 0.5) or p.n // 2
-local dx_left, dx_right = L / 2 / n_left, L / 2 / (p.n - n_left)
-
-local sim = sph.simulation{
-  dim = 1, name = "sod",
-  integrator = p.integrator, hdx = p.hdx, cfl = p.cfl, t_end = p.t_end,
-  viscosity = p.av and { alpha = p.alpha, beta = p.beta, switch = p.switch } or false,
-  correction = p.correction == "off" and "off" or { kind = p.correction, form = p.form, limiter = p.limiter, shock_xi = p.limiter_xi },
-  contact = "continuum",
-  continuity = p.continuity,
-  output = { every = p.t_end / p.snapshots },
-}
-
 local gas = sph.material{ name = "gas", rho0 = p.rho_l, eos = { kind = "ideal-gas", gamma = p.gamma } }
-sim:body{ name = "left", material = gas, dx = dx_left, shape = sph.segment{ from = -L / 2, to = 0 },
-          rho = p.rho_l, p = p.p_l }
-sim:body{ name = "right", material = gas, dx = dx_right, shape = sph.segment{ from = 0, to = L / 2 },
-          rho = p.rho_r, p = p.p_r }
-sim:plane{ name = "left_wall", point = { -L / 2 }, normal = { 1 } }
-sim:plane{ name = "right_wall", point = { L / 2 }, normal = { -1 } }
+if p.levels < 1 or p.levels ~= math.floor(p.levels) then error("levels: a whole number of resolutions, 1 or more") end
 
 -- Exact Riemann solver for the ideal gas (Toro, Riemann Solvers and
 -- Numerical Methods for Fluid Dynamics, ch. 4).
@@ -154,52 +136,102 @@ local function riemann(rl, ul, pl, rr, ur, pr, g)
   return s
 end
 
-sim:run()
-
 local ex = riemann(p.rho_l, 0, p.p_l, p.rho_r, 0, p.p_r, p.gamma)
-local final = sim:state()
-local t = final.time
-local x, rho, u, pr, m = final:values("x"), final:values("rho"), final:values("vx"), final:values("p"), final:values("m")
-local l1 = { rho = 0, u = 0, p = 0 }
-local vol = 0
-for i = 1, #x do
-  local re, ue, pe = ex.sample(x[i] / t)
-  local v = m[i] / rho[i]
-  vol = vol + v
-  l1.rho = l1.rho + v * math.abs(rho[i] - re)
-  l1.u = l1.u + v * math.abs(u[i] - ue)
-  l1.p = l1.p + v * math.abs(pr[i] - pe)
-end
-for k, v in pairs(l1) do l1[k] = v / vol end
 
--- Shock: the rightmost crossing of the mid level between the pre- and
--- post-shock densities, interpolated between neighbouring particles.
-local order = {}
-for i = 1, #x do order[i] = i end
-table.sort(order, function(a, b) return x[a] < x[b] end)
-local level = 0.5 * (p.rho_r + ex.right.rho_star)
-local shock = nil
-for k = #order - 1, 1, -1 do
-  local i, j = order[k], order[k + 1]
-  if rho[i] >= level then
-    shock = x[i] + (rho[i] - level) / (rho[i] - rho[j]) * (x[j] - x[i])
-    break
+-- One run at n particles, as the simulation `name`: its metrics.
+local function solve(n, name)
+  -- equal spacing: n/2 particles a side; equal mass: the particle count of a
+  -- side in proportion to its mass (rounded), so m_left = m_right to 1 %
+  local n_left = p.setup == "equal-mass" and math.floor(n * p.rho_l / (p.rho_l + p.rho_r) + 0.5) or n // 2
+  local dx_left, dx_right = L / 2 / n_left, L / 2 / (n - n_left)
+
+  local sim = sph.simulation{
+    dim = 1, name = name,
+    integrator = p.integrator, hdx = p.hdx, cfl = p.cfl, t_end = p.t_end,
+    viscosity = p.av and { alpha = p.alpha, beta = p.beta, switch = p.switch } or false,
+    correction = p.correction == "off" and "off" or { kind = p.correction, form = p.form, limiter = p.limiter, shock_xi = p.limiter_xi },
+    contact = "continuum",
+    continuity = p.continuity,
+    output = { every = p.t_end / p.snapshots },
+  }
+
+  sim:body{ name = "left", material = gas, dx = dx_left, shape = sph.segment{ from = -L / 2, to = 0 },
+            rho = p.rho_l, p = p.p_l }
+  sim:body{ name = "right", material = gas, dx = dx_right, shape = sph.segment{ from = 0, to = L / 2 },
+            rho = p.rho_r, p = p.p_r }
+  sim:plane{ name = "left_wall", point = { -L / 2 }, normal = { 1 } }
+  sim:plane{ name = "right_wall", point = { L / 2 }, normal = { -1 } }
+
+  sim:run()
+
+  local final = sim:state()
+  local t = final.time
+  local x, rho, u, pr, m = final:values("x"), final:values("rho"), final:values("vx"), final:values("p"), final:values("m")
+  local l1 = { rho = 0, u = 0, p = 0 }
+  local vol = 0
+  for i = 1, #x do
+    local re, ue, pe = ex.sample(x[i] / t)
+    local v = m[i] / rho[i]
+    vol = vol + v
+    l1.rho = l1.rho + v * math.abs(rho[i] - re)
+    l1.u = l1.u + v * math.abs(u[i] - ue)
+    l1.p = l1.p + v * math.abs(pr[i] - pe)
   end
-end
-local shock_exact = ex.right.shock * t
+  for k, v in pairs(l1) do l1[k] = v / vol end
 
-sim:report("t", t)
-sim:report("l1_rho", l1.rho)
-sim:report("l1_u", l1.u)
-sim:report("l1_p", l1.p)
-sim:report("l1_rho_rel", l1.rho / p.rho_l)
-sim:report("shock_position", shock or 0 / 0)
-sim:report("shock_position_exact", shock_exact)
-sim:report("shock_position_err", shock and (shock - shock_exact) / L or 0 / 0)
-sim:report("p_star_exact", ex.p_star)
-sim:report("u_star_exact", ex.u_star)
-sim:report("rho_star_left_exact", ex.left.rho_star)
-sim:report("rho_star_right_exact", ex.right.rho_star)
-sim:report("shock_speed_exact", ex.right.shock)
-sim:report("dx_left", dx_left)
-sim:report("dx_right", dx_right)
+  -- Shock: the rightmost crossing of the mid level between the pre- and
+  -- post-shock densities, interpolated between neighbouring particles.
+  local order = {}
+  for i = 1, #x do order[i] = i end
+  table.sort(order, function(a, b) return x[a] < x[b] end)
+  local level = 0.5 * (p.rho_r + ex.right.rho_star)
+  local shock = nil
+  for k = #order - 1, 1, -1 do
+    local i, j = order[k], order[k + 1]
+    if rho[i] >= level then
+      shock = x[i] + (rho[i] - level) / (rho[i] - rho[j]) * (x[j] - x[i])
+      break
+    end
+  end
+  local shock_exact = ex.right.shock * t
+
+  return sim, {
+    t = t,
+    l1_rho = l1.rho,
+    l1_u = l1.u,
+    l1_p = l1.p,
+    l1_rho_rel = l1.rho / p.rho_l,
+    shock_position = shock or 0 / 0,
+    shock_position_exact = shock_exact,
+    shock_position_err = shock and (shock - shock_exact) / L or 0 / 0,
+    p_star_exact = ex.p_star,
+    u_star_exact = ex.u_star,
+    rho_star_left_exact = ex.left.rho_star,
+    rho_star_right_exact = ex.right.rho_star,
+    shock_speed_exact = ex.right.shock,
+    dx_left = dx_left,
+    dx_right = dx_right,
+  }
+end
+
+-- levels > 1: the same problem at 2n, 4n, ...; each finer level's metrics
+-- carry the suffix _n<N> (l1_rho_n800), and order_<metric> is the observed
+-- order log2(err(n/2) / err(n)) of the L1 errors and of the magnitude of
+-- the shock position error, between the last two levels (with the suffix,
+-- between each level and the one before).
+local ordered = { "l1_rho", "l1_u", "l1_p", "shock_position_err" }
+local previous
+for k = 0, p.levels - 1 do
+  local n = math.floor(p.n) * (1 << k)
+  local sim, r = solve(n, k == 0 and "sod" or "sod_n" .. n)
+  local suffix = k == 0 and "" or "_n" .. n
+  for key, value in pairs(r) do sim:report(key .. suffix, value) end
+  if previous then
+    for _, key in ipairs(ordered) do
+      local order = math.log(math.abs(previous[key]) / math.abs(r[key]), 2)
+      sim:report("order_" .. key .. suffix, order)
+      if k == p.levels - 1 then sim:report("order_" .. key, order) end
+    end
+  end
+  previous = r
+end

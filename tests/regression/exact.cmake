@@ -75,6 +75,27 @@ add_test(NAME "deck: noh post-shock density within 1.5 % with variable h, closer
 set_tests_properties("deck: noh post-shock density within 1.5 % with variable h, closer than with constant h"
   PROPERTIES FIXTURES_REQUIRED "noh_variable;noh_constant")
 
+# Convergence in the run's own summary (levels=3: n, 2n, 4n in one deck run,
+# each finer level's metrics with the suffix _n<N>, order_<metric> between
+# the last two). Measured: Sod 200/400/800, L1 density 1.21 / 0.88 / 0.76 %
+# of the left state (orders 0.46, 0.21: the rarefaction's self-similar kink
+# stays); Noh 50/100/200, L1 density 3.2 / 2.2 / 1.3 % (orders 0.53, 0.80).
+add_test(NAME "deck: sod at three resolutions reports its convergence order"
+  COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/sod.lua n=200 levels=3 snapshots=1 --out ${SOD_OUT}_levels)
+set_tests_properties("deck: sod at three resolutions reports its convergence order" PROPERTIES FIXTURES_SETUP sod_levels)
+add_test(NAME "deck: noh at three resolutions reports its convergence order"
+  COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/noh.lua n=50 levels=3 snapshots=1 --out ${NOH_OUT}/levels)
+set_tests_properties("deck: noh at three resolutions reports its convergence order" PROPERTIES FIXTURES_SETUP noh_levels)
+add_test(NAME "deck: sod and noh errors fall with resolution at the orders their summaries report"
+  COMMAND ${SPHLUA_SYSTEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py
+    S=${SOD_OUT}_levels/summary.json N=${NOH_OUT}/levels/summary.json
+    "S.l1_rho_n800 < S.l1_rho_n400 < S.l1_rho" "S.order_l1_rho == S.order_l1_rho_n800"
+    "abs(S.order_l1_rho_n400 - 0.455) < 0.05" "0.1 < S.order_l1_rho < 0.4" "S.order_shock_position_err > 0.1"
+    "N.l1_rho_n200 < N.l1_rho_n100 < N.l1_rho" "N.order_l1_rho == N.order_l1_rho_n200"
+    "abs(N.order_l1_rho - 0.797) < 0.05" "N.order_l1_u > 0.5" "abs(N.rho_post_err_n200) < 0.01")
+set_tests_properties("deck: sod and noh errors fall with resolution at the orders their summaries report"
+  PROPERTIES FIXTURES_REQUIRED "sod_levels;noh_levels")
+
 # Noh's shock with the correction (100 particles, variable h): with its
 # limiter the post-shock density stays within 0.1 % of AV alone's (+0.55 %
 # paper form, +0.48 % conservative, +0.46 % AV alone) and the shock within
