@@ -48,6 +48,8 @@
   F(a_av_smooth, Vec, Correction, None, true, "m/s^2", "kernel-smoothed AV acceleration (the correction)", \
     "a_av_smooth_")                                                                                          \
   F(de_av_smooth, Real, Correction, None, true, "J/kg/s", "kernel-smoothed AV heating (the correction)", "") \
+  F(av_smooth, Real, Correction, None, true, "W/kg",                                                         \
+    "kernel-smoothed AV power a_av . v (the conservative correction's energy)", "")                           \
   F(shock_f, Real, CorrectionLimiter, State, true, "-", "shock weight xi / (xi + shock_xi) of the correction's limiter", "") \
   F(a_av_limited, Vec, CorrectionLimiter, Viscosity, true, "m/s^2",                                          \
     "AV acceleration of the pairs away from shocks (what the limited correction smooths)", "a_av_limited_")   \

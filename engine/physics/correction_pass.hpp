@@ -9,10 +9,24 @@
 //   conservative: particle j hands its AV momentum change m_j a_av_j to its
 //                 neighbours with weights phi_j(i) = (m_i/rho_i) W_ij / s_j that
 //                 sum to one: m_i <a_av>_i = sum_j m_j a_av_j phi_j(i), so the
-//                 correction changes total momentum by exactly zero; its energy
-//                 term is de_i = lambda v_i . <a_av>_i, which makes
-//                 sum_i m_i (de_i + v_i . da_i) = 0 exactly (booked on the old
-//                 and new accelerations like the other work terms).
+//                 correction changes total momentum by exactly zero. Its energy
+//                 term gives back the kinetic energy it adds, in a form that
+//                 does not depend on the frame:
+//                   de_i = lambda (v_i . <a_av>_i - <a_av . v>_i - de_av_i)
+//                 with <a_av . v>_i = sum_j (m_j/m_i) phi_j(i) a_av_j . v_j. The
+//                 first two terms are the work of the packets i receives
+//                 relative to their sources' velocities, sum_j .. a_av_j .
+//                 (v_i - v_j); the last gives back the AV heat of i itself,
+//                 because sum_j m_j a_av_j . v_j = - sum_j m_j de_av_j (the AV's
+//                 own balance, the same velocities). So sum_i m_i (de_i + v_i .
+//                 da_i) = 0 to round-off, as with the plain v_i . <a_av>_i, but
+//                 a body moving at 6 km/s no longer books 6 km/s x <a_av> of
+//                 energy in and out of single particles (which drove e
+//                 negative in hypervelocity impacts), and the AV's net heating
+//                 de_av - lambda de_av stays >= 0 for lambda <= 1. Booked on the
+//                 old and new accelerations like the other work terms; with
+//                 mirror planes the packets ghosts receive or send make the
+//                 balance exact only up to the wall's share.
 // What stays, a_av - <a_av>, is the AV acceleration below the kernel scale:
 // it damps particle-scale noise, while the resolved part that drains kinetic
 // energy from the physical response is given back.
@@ -21,7 +35,7 @@
 // shocks, so the shock keeps the AV that captures it.
 // Needs a_av of every neighbour, hence its own pass after pair pass 2.
 // Reads: m, rho, h, x, v, a_av, de_av (or a_av_limited, de_av_limited), (active, store: W).
-// Writes: a, de or de_new, a_av_smooth, de_av_smooth.
+// Writes: a, de or de_new, a_av_smooth, de_av_smooth, (conservative: av_smooth).
 #pragma once
 #include <vector>
 
@@ -44,7 +58,7 @@ class ShawReidCorrectionPass final : public Pass<D> {
     const char* v = V == CorrectionVariant::Paper ? "paper's kernel sum"
                   : V == CorrectionVariant::Shepard ? "Shepard-normalised" : "conservative (momentum exact)";
     return std::string("Shaw-Reid acceleration correction, ") + v + ": a -= lambda <a_av>, " +
-           (V == CorrectionVariant::Conservative ? "de += lambda v . <a_av>" : "de -= lambda <de_av>") +
+           (V == CorrectionVariant::Conservative ? "de += lambda (v . <a_av> - <a_av . v> - de_av)" : "de -= lambda <de_av>") +
            " (lambda = " + std::to_string(lambda_) + ")" +
            (limited_ ? ", of the AV away from shocks (a_av_limited)" : ", of all the AV, shocks included");
   }
@@ -72,19 +86,22 @@ class ShawReidCorrectionPass final : public Pass<D> {
       if constexpr (V == CorrectionVariant::Conservative) f = w / shepard_[i];
       P.a_av_smooth[i] = f * a_src[i];
       P.de_av_smooth[i] = f * de_src[i];
+      if constexpr (V == CorrectionVariant::Conservative) P.av_smooth[i] = f * a_src[i].dot(P.v[i]);
     });
+    Real* av_s = V == CorrectionVariant::Conservative ? P.av_smooth.data() : nullptr;
     rows(ctx,
-         SmoothRow<false>{vol_.data(), P.m.data(), shepard_.data(), a_src, de_src, P.a_av_smooth.data(),
-                          P.de_av_smooth.data(), ctx.active.data(), false},
-         SmoothRow<true>{vol_.data(), P.m.data(), shepard_.data(), a_src, de_src, P.a_av_smooth.data(),
-                         P.de_av_smooth.data(), ctx.active.data(), contact_});
+         SmoothRow<false>{vol_.data(), P.m.data(), shepard_.data(), a_src, de_src, P.v.data(), P.a_av_smooth.data(),
+                          P.de_av_smooth.data(), av_s, ctx.active.data(), false},
+         SmoothRow<true>{vol_.data(), P.m.data(), shepard_.data(), a_src, de_src, P.v.data(), P.a_av_smooth.data(),
+                         P.de_av_smooth.data(), av_s, ctx.active.data(), contact_});
     for_each_particle(n, [&](std::size_t i) {
       if constexpr (V == CorrectionVariant::Shepard) {
         P.a_av_smooth[i] /= shepard_[i];
         P.de_av_smooth[i] /= shepard_[i];
       }
       P.a[i] -= lambda_ * P.a_av_smooth[i];
-      if constexpr (V == CorrectionVariant::Conservative) P.de_new[i] += lambda_ * P.v[i].dot(P.a_av_smooth[i]);
+      if constexpr (V == CorrectionVariant::Conservative)
+        P.de_new[i] += lambda_ * (P.v[i].dot(P.a_av_smooth[i]) - P.av_smooth[i] - de_src[i]);
       else P.de[i] -= lambda_ * P.de_av_smooth[i];
     });
   }
@@ -129,16 +146,25 @@ class ShawReidCorrectionPass final : public Pass<D> {
     const Real* shepard;
     const Vec* a_av;
     const Real* de_av;
+    const Vec* v;
     Vec* a_s;
     Real* de_s;
+    Real* av_s;  // conservative: <a_av . v>
     const unsigned char* active;
     bool contact;
     struct Acc {
       Vec a;
-      Real de;
+      Real de, av;
     };
-    Acc begin(std::size_t i) const { return {a_s[i], de_s[i]}; }
-    void end(std::size_t i, const Acc& acc) const { a_s[i] = acc.a; de_s[i] = acc.de; }
+    Acc begin(std::size_t i) const {
+      if constexpr (V == CorrectionVariant::Conservative) return {a_s[i], de_s[i], av_s[i]};
+      else return {a_s[i], de_s[i], 0.0};
+    }
+    void end(std::size_t i, const Acc& acc) const {
+      a_s[i] = acc.a;
+      de_s[i] = acc.de;
+      if constexpr (V == CorrectionVariant::Conservative) av_s[i] = acc.av;
+    }
     void pair(Acc& acc, std::size_t k, const Pair<D>& pr) const {
       if constexpr (Far) if (contact && !active[k]) return;
       const int i = pr.i, j = pr.j;
@@ -152,6 +178,10 @@ class ShawReidCorrectionPass final : public Pass<D> {
       a_s[j] += wi * a_av[i];
       acc.de += wj * de_av[j];
       de_s[j] += wi * de_av[i];
+      if constexpr (V == CorrectionVariant::Conservative) {
+        acc.av += wj * a_av[j].dot(v[j]);
+        av_s[j] += wi * a_av[i].dot(v[i]);
+      }
     }
   };
 
@@ -162,22 +192,32 @@ class ShawReidCorrectionPass final : public Pass<D> {
 };
 
 // The conservative variant's energy term on the old correction, paired with
-// the new one above as the leapfrog work terms are (see physics/work_pass.hpp).
-// Reads: v, a_av_smooth (from the last correction pass). Writes: de_old.
+// the new one above as the leapfrog work terms are (see physics/work_pass.hpp):
+//   de_old_i = lambda (v'_i . <a_av>_i - <a_av . v>_i - de_av_i)
+// with v' the kicked velocity and <a_av . v>, de_av those of the last
+// correction pass (the velocity its AV saw): the sum over particles is
+// lambda sum_i m_i v'_i . <a_av>_i exactly, and the term is frame-independent
+// (v' and v shift alike).
+// Reads: v, a_av_smooth, av_smooth (from the last correction pass), de_av (or
+// de_av_limited). Writes: de_old.
 template <int D>
 class CorrectionWorkPass final : public Pass<D> {
  public:
-  explicit CorrectionWorkPass(Real lambda) : lambda_(lambda) {}
+  CorrectionWorkPass(Real lambda, bool limited) : lambda_(lambda), limited_(limited) {}
   std::string name() const override { return "correction_work_old"; }
   Stage stage() const override { return Stage::Work; }
   std::string terms() const override { return "energy of the old conservative correction on v^{n+1/2}"; }
   void run(StepContext<D>& ctx) override {
     auto& P = ctx.P;
-    for_each_particle(P.owned, [&](std::size_t i) { P.de_old[i] += lambda_ * P.v[i].dot(P.a_av_smooth[i]); });
+    const Real* de_src = limited_ ? P.de_av_limited.data() : P.de_av.data();
+    for_each_particle(P.owned, [&](std::size_t i) {
+      P.de_old[i] += lambda_ * (P.v[i].dot(P.a_av_smooth[i]) - P.av_smooth[i] - de_src[i]);
+    });
   }
 
  private:
   Real lambda_;
+  bool limited_;
 };
 
 }  // namespace sphlua

@@ -91,7 +91,7 @@ BuiltPipeline<D> build_pipeline(const SceneSpec& scene, const SceneEffects& fx, 
       pipe.add(make_correction_pass<D>(scene.correction.form, scene.correction.lambda, o.activity(),
                                        P.fields.correction_limiter));
       if (scene.correction.form == CorrectionForm::Conservative && fx.leapfrog)
-        pipe.add(std::make_unique<CorrectionWorkPass<D>>(scene.correction.lambda));
+        pipe.add(std::make_unique<CorrectionWorkPass<D>>(scene.correction.lambda, P.fields.correction_limiter));
     }
   }
   // Friction last: it needs the wall's normal force (the momentum pass's pair

@@ -99,8 +99,9 @@ set_tests_properties("deck: sod and noh errors fall with resolution at the order
 # Noh's shock with the correction (100 particles, variable h): with its
 # limiter the post-shock density stays within 0.1 % of AV alone's (+0.55 %
 # paper form, +0.48 % conservative, +0.46 % AV alone) and the shock within
-# 0.2 % of its position; without it the conservative form gives +10 % (and
-# the paper form a negative density at step 721 of the 200-particle run).
+# 0.2 % of its position; without it the conservative form gives +3.4 % (+10 %
+# when it booked its energy with each particle's own velocity) and the paper
+# form a negative density at step 721 of the 200-particle run.
 foreach(form paper conservative)
   add_test(NAME "deck: noh with the limited correction (${form}) runs"
     COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/noh.lua n=100 correction=shaw-reid form=${form} snapshots=1
@@ -111,15 +112,15 @@ add_test(NAME "deck: noh with the conservative correction without its limiter ru
   COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/noh.lua n=100 correction=shaw-reid form=conservative limiter=none
     snapshots=1 --out ${NOH_OUT}/unlimited)
 set_tests_properties("deck: noh with the conservative correction without its limiter runs" PROPERTIES FIXTURES_SETUP noh_unlimited)
-add_test(NAME "deck: noh post-shock density with the limited correction within 0.3 % of AV alone's (10 % off without)"
+add_test(NAME "deck: noh post-shock density with the limited correction within 0.3 % of AV alone's (3 % off without)"
   COMMAND ${SPHLUA_SYSTEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py
     A=${NOH_OUT}/variable/summary.json P=${NOH_OUT}/corrected_paper/summary.json
     C=${NOH_OUT}/corrected_conservative/summary.json U=${NOH_OUT}/unlimited/summary.json
     "abs(P.rho_post - A.rho_post) < 0.003 * A.rho_post" "abs(C.rho_post - A.rho_post) < 0.003 * A.rho_post"
     "abs(P.shock_position - A.shock_position) < 0.005 * A.shock_position_exact"
     "abs(C.shock_position - A.shock_position) < 0.005 * A.shock_position_exact"
-    "U.rho_post_err > 0.05")
-set_tests_properties("deck: noh post-shock density with the limited correction within 0.3 % of AV alone's (10 % off without)"
+    "U.rho_post_err > 0.02")
+set_tests_properties("deck: noh post-shock density with the limited correction within 0.3 % of AV alone's (3 % off without)"
   PROPERTIES FIXTURES_REQUIRED "noh_variable;noh_paper;noh_conservative;noh_unlimited")
 
 # decks/sedov.lua at 50 x 50 particles (2 s): xi0 and the exact radius
