@@ -24,9 +24,11 @@
 //                 energy in and out of single particles (which drove e
 //                 negative in hypervelocity impacts), and the AV's net heating
 //                 de_av - lambda de_av stays >= 0 for lambda <= 1. Booked on the
-//                 old and new accelerations like the other work terms; with
-//                 mirror planes the packets ghosts receive or send make the
-//                 balance exact only up to the wall's share.
+//                 old and new accelerations like the other work terms. With
+//                 mirror planes a ghost spreads its packet with its source's
+//                 Shepard sum (below), so what ghosts send and receive mirror
+//                 each other and the balance stays exact (free-slip and
+//                 bonded planes; a no-slip plane reverses the ghost velocity).
 // What stays, a_av - <a_av>, is the AV acceleration below the kernel scale:
 // it damps particle-scale noise, while the resolved part that drains kinetic
 // energy from the physical response is given back.
@@ -37,8 +39,10 @@
 // Reads: m, rho, h, x, v, a_av, de_av (or a_av_limited, de_av_limited), (active, store: W).
 // Writes: a, de or de_new, a_av_smooth, de_av_smooth, (conservative: av_smooth).
 #pragma once
+#include <memory>
 #include <vector>
 
+#include "boundaries/mirror_planes.hpp"
 #include "parallel/pair_loop.hpp"
 #include "pipeline/pass.hpp"
 
@@ -50,8 +54,8 @@ enum class CorrectionVariant { Paper, Shepard, Conservative };
 template <int D, CorrectionVariant V>
 class ShawReidCorrectionPass final : public Pass<D> {
  public:
-  ShawReidCorrectionPass(Real lambda, bool contact, bool limited)
-      : lambda_(lambda), contact_(contact), limited_(limited) {}
+  ShawReidCorrectionPass(Real lambda, bool contact, bool limited, std::shared_ptr<const MirrorGhosts<D>> mirror)
+      : lambda_(lambda), contact_(contact), limited_(limited), mirror_(std::move(mirror)) {}
   std::string name() const override { return "correction"; }
   Stage stage() const override { return Stage::Correction; }
   std::string terms() const override {
@@ -77,6 +81,15 @@ class ShawReidCorrectionPass final : public Pass<D> {
       for_each_particle(n, [&](std::size_t i) { shepard_[i] = P.m[i] / P.rho[i] * kernel_W<D>(wendland, 0.0, P.h[i]); });
       rows(ctx, ShepardRow<false>{vol_.data(), shepard_.data(), ctx.active.data(), false},
            ShepardRow<true>{vol_.data(), shepard_.data(), ctx.active.data(), contact_});
+      // A ghost's sum has only its owned neighbours (ghost-ghost pairs are
+      // not listed): it takes its source's, so that its packet is spread as
+      // the mirror image of its source's. Then the share of a ghost's packet
+      // that owned particles receive is the share of its source's packet
+      // that ghosts receive, and the energy booked balances with planes too.
+      if (V == CorrectionVariant::Conservative && mirror_) {
+        const auto& src = mirror_->sources();
+        for (std::size_t g = 0; g < src.size(); ++g) shepard_[P.owned + g] = shepard_[static_cast<std::size_t>(src[g])];
+      }
     }
     // source_j: what particle j spreads; smoothing weight of j at i: V_j W_ij
     // (paper, Shepard) or m_j V_i W_ij / (m_i s_j) (conservative).
@@ -187,6 +200,7 @@ class ShawReidCorrectionPass final : public Pass<D> {
 
   Real lambda_;
   bool contact_, limited_;
+  std::shared_ptr<const MirrorGhosts<D>> mirror_;  // conservative form with planes, else null
   std::vector<Real> shepard_;
   std::vector<Real> vol_, ih_;  // m/rho, 1/h per particle (scratch)
 };

@@ -89,7 +89,7 @@ BuiltPipeline<D> build_pipeline(const SceneSpec& scene, const SceneEffects& fx, 
     if (P.fields.correction) {
       if (out.mirror) pipe.add(std::make_unique<MirrorPass<D>>(out.mirror, MirrorHook::Viscosity));
       pipe.add(make_correction_pass<D>(scene.correction.form, scene.correction.lambda, o.activity(),
-                                       P.fields.correction_limiter));
+                                       P.fields.correction_limiter, out.mirror));
       if (scene.correction.form == CorrectionForm::Conservative && fx.leapfrog)
         pipe.add(std::make_unique<CorrectionWorkPass<D>>(scene.correction.lambda, P.fields.correction_limiter));
     }

@@ -50,8 +50,10 @@ std::unique_ptr<Pass<D>> make_continuity_pass(const PairFlags& flags, const Pair
                                               std::shared_ptr<const MirrorGhosts<D>> walls);
 template <int D>
 std::unique_ptr<Pass<D>> make_momentum_pass(const PairFlags& flags, const PairPassOptions& o);
+// mirror: the planes' ghosts, when the scene has planes (else null).
 template <int D>
-std::unique_ptr<Pass<D>> make_correction_pass(CorrectionForm form, Real lambda, bool contact, bool limited);
+std::unique_ptr<Pass<D>> make_correction_pass(CorrectionForm form, Real lambda, bool contact, bool limited,
+                                              std::shared_ptr<const MirrorGhosts<D>> mirror);
 template <int D>
 std::unique_ptr<Pass<D>> make_wall_friction_pass(const PairFlags& flags, const PairPassOptions& o,
                                                  std::shared_ptr<const MirrorGhosts<D>> mirror);

@@ -264,3 +264,19 @@ sphlua_deck_check("deck: drop, h = 2 dx keeps the wall's particle-scale mode sma
   A=${ROUT}/drop_disc30/summary.json B=${ROUT}/drop_disc30_h2/summary.json
     "A.vibration_particle_scale > 3 * B.vibration_particle_scale" "B.ke_recovery > A.ke_recovery + 0.02"
     "B.energy_drift_max < 1e-3")
+# The conservative correction on a wall: its energy term balances with the
+# planes' ghosts (each ghost spreads its packet with its source's Shepard
+# sum), so the rod on the wall keeps energy as on its image as a body, to the
+# last digit (measured: drift 2.4e-4 both; 2.1e-3 on the wall when a ghost's
+# Shepard sum had only its owned neighbours), and its internal energy stays
+# at the leapfrog's round-off (min e -0.01 J/kg; -1.8 J/kg when the energy
+# term used each particle's own velocity).
+sphlua_deck_run("deck: drop, rod on a wall, conservative correction" drop_rod_cons
+  ${DROP} dim=1 av=true correction=shaw-reid form=conservative snapshots=1)
+sphlua_deck_run("deck: drop, rod on its image, conservative correction" drop_rod_cons_body
+  ${DROP} dim=1 av=true correction=shaw-reid form=conservative wall=body snapshots=1)
+sphlua_deck_check("deck: drop, the conservative correction keeps energy on a wall as on a body"
+  "drop_rod_cons;drop_rod_cons_body"
+  W=${ROUT}/drop_rod_cons/summary.json B=${ROUT}/drop_rod_cons_body/summary.json
+    "abs(W.energy_drift_max - B.energy_drift_max) < 1e-9" "W.energy_drift_max < 5e-4"
+    "abs(W.ke_recovery - B.ke_recovery) < 1e-9" "W.min_specific_internal_energy > -0.1")
