@@ -30,7 +30,6 @@ add_library(sphlua_lua
   resources.cpp
   simulation_binding.cpp
   step_view.cpp
-  suggest.cpp
   summary.cpp)
 # include/: the public headers (sphlua/deck.hpp, sphlua/lua_state.hpp), installed as they are.
 target_include_directories(sphlua_lua PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)

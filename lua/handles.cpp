@@ -20,24 +20,25 @@ int index_handle(lua_State* L) {
       if (int n = reader(L)) return n;
     }
   }
-  std::vector<std::string> known;
+  std::vector<std::string> methods, fields;
   lua_pushnil(L);
   while (lua_next(L, lua_upvalueindex(1))) {
     lua_pop(L, 1);
-    if (lua_type(L, -1) == LUA_TSTRING) known.emplace_back(lua_tostring(L, -1));
+    if (lua_type(L, -1) == LUA_TSTRING) methods.emplace_back(lua_tostring(L, -1));
   }
   const auto n_fields = static_cast<lua_Integer>(lua_rawlen(L, lua_upvalueindex(4)));
   for (lua_Integer i = 1; i <= n_fields; ++i) {
     lua_rawgeti(L, lua_upvalueindex(4), i);
-    known.emplace_back(lua_tostring(L, -1));
+    fields.emplace_back(lua_tostring(L, -1));
     lua_pop(L, 1);
   }
   const std::string display = lua_tostring(L, lua_upvalueindex(3));
   const std::string key = lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : "";
   const std::string what = lua_type(L, 2) == LUA_TSTRING ? "'" + key + "'"
                                                          : std::string("of type ") + luaL_typename(L, 2);
-  throw DeckError(ErrorKind::Option,
-                  where(L) + display + " has no field or method " + what + " " + suggestion(key, known));
+  // A field is read (s.time), a method called (s:max("p")): the list says which is which.
+  throw DeckError(ErrorKind::Option, where(L) + display + " has no field or method " + what + " " +
+                                         suggestion_in_groups(key, {{"fields", fields}, {"methods", methods}}));
 }
 
 }  // namespace

@@ -81,16 +81,9 @@ std::string field_arg(lua_State* L) {
   return lua_tostring(L, 2);
 }
 
-// Engine refusals of a field name come back with the list of existing fields.
-[[noreturn]] void unknown_field(lua_State* L, const std::string& field, const std::exception& e) {
-  const SimState& sim = sim_of(L);
-  if (sim.engine) {
-    const auto fields = sim.engine->fields();
-    if (std::find(fields.begin(), fields.end(), field) == fields.end())
-      throw OptionError("unknown field '" + field + "' " + suggestion(field, fields));
-  }
-  throw OptionError(e.what());
-}
+// The engine's refusal of a field name says what the scene has instead
+// (the names s:max and s:values take, with a did-you-mean).
+[[noreturn]] void unknown_field(const std::exception& e) { throw OptionError(e.what()); }
 
 template <Reduce Op>
 int reduce(lua_State* L) {
@@ -100,9 +93,9 @@ int reduce(lua_State* L) {
   try {
     lua_pushnumber(L, v.reduce(field, Op, sel));
   } catch (const SceneError& e) {
-    unknown_field(L, field, e);
+    unknown_field(e);
   } catch (const std::invalid_argument& e) {
-    unknown_field(L, field, e);
+    unknown_field(e);
   }
   return 1;
 }
@@ -114,9 +107,9 @@ int values(lua_State* L) {
   try {
     push_array(L, v.values(field, sel));
   } catch (const SceneError& e) {
-    unknown_field(L, field, e);
+    unknown_field(e);
   } catch (const std::invalid_argument& e) {
-    unknown_field(L, field, e);
+    unknown_field(e);
   }
   return 1;
 }

@@ -1,23 +1,14 @@
-// "Did you mean" for misspelt option, parameter, field and series names.
+// "Did you mean" for misspelt names: the engine's (core/suggest.hpp), so
+// that the Lua layer's messages and the engine's suggest alike.
 #pragma once
-#include <optional>
-#include <string>
-#include <vector>
+#include "core/suggest.hpp"
 
 namespace sphlua::lua {
 
-// Optimal string alignment distance (Levenshtein plus adjacent transposition,
-// so "alpah" is one edit from "alpha"), ignoring ASCII case.
-int edit_distance(const std::string& a, const std::string& b);
-
-// The closest of `known` to `word`, if it is close enough to be a likely typo.
-std::optional<std::string> closest(const std::string& word, const std::vector<std::string>& known);
-
-// "(did you mean 'alpha'? known: alpha, beta, eta)", or "(known: ...)" without
-// a close match, or "(none known)" when `known` is empty. `known` is sorted here.
-std::string suggestion(const std::string& word, std::vector<std::string> known);
-
-// "a, b, c"
-std::string join(const std::vector<std::string>& words, const char* separator = ", ");
+using sphlua::closest;
+using sphlua::edit_distance;
+using sphlua::join;
+using sphlua::suggestion;
+using sphlua::suggestion_in_groups;
 
 }  // namespace sphlua::lua

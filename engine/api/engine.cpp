@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "api/describe.hpp"
+#include "core/suggest.hpp"
 #include "boundaries/mirror_planes.hpp"
 #include "diagnostics/reductions.hpp"
 #include "integrators/time_step.hpp"
@@ -61,13 +62,10 @@ Engine<D>::Engine(SceneSpec scene) : scene_(std::move(scene)), fx_(scene_effects
   }
   getters_ = scalar_fields(P_);
   for (const auto& f : scene_.output.fields)
-    if (!snapshot_field_known(P_, getters_, f)) {
-      std::string known;
-      for (const auto& name : P_.allocated()) known += (known.empty() ? "" : ", ") + name;
-      for (const auto& [name, g] : getters_) known += ", " + name;
-      throw SceneError("output.fields", "unknown or unavailable output field '" + f + "' (this scene has: " + known +
-                                            "; sphlua --list-fields lists every field)");
-    }
+    if (!snapshot_field_known(P_, getters_, f))
+      throw SceneError("output.fields", "unknown or unavailable output field '" + f + "' " +
+                                            suggestion_in_groups(f, {{"this scene has", snapshot_field_choices(P_, getters_)}}) +
+                                            "; sphlua --list-fields lists every field");
 }
 
 template <int D>
@@ -335,12 +333,16 @@ std::pair<std::size_t, std::size_t> Engine<D>::range(const Selection& sel) const
 template <int D>
 const ScalarGetter& Engine<D>::getter(const std::string& field) const {
   auto it = getters_.find(field);
-  if (it == getters_.end()) {
-    std::string known;
-    for (const auto& [k, v] : getters_) known += (known.empty() ? "" : ", ") + k;
-    throw SceneError("field", "unknown field '" + field + "' (known here: " + known + ")");
-  }
-  return it->second;
+  if (it != getters_.end()) return it->second;
+  // A vector or tensor field by its own name: its components are the scalars.
+  std::vector<std::string> components;
+  visit_field_info(P_, [&](const FieldInfo& info, const auto&) {
+    if (field == info.name) components = component_names(info, D);
+  });
+  if (!components.empty())
+    throw SceneError("field", "field '" + field + "' is not a scalar: take one of its components (" + join(components) +
+                                  ")");
+  throw SceneError("field", "unknown field '" + field + "' " + suggestion_in_groups(field, {{"this scene has", quantities()}}));
 }
 
 template <int D>

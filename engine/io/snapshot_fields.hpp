@@ -66,6 +66,22 @@ bool snapshot_field_known(const Particles<D>& P, const std::map<std::string, Sca
   return found;
 }
 
+// Every name output.fields takes in this scene, each once: the scalars
+// (fields, components, derived quantities) and the vector and tensor fields
+// written whole.
+template <int D>
+std::vector<std::string> snapshot_field_choices(const Particles<D>& P, const std::map<std::string, ScalarGetter>& getters) {
+  std::vector<std::string> names;
+  for (const auto& [name, g] : getters) names.push_back(name);
+  visit_field_info(P, [&](const FieldInfo& info, const auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    if constexpr (!std::is_arithmetic_v<T>) names.push_back(info.name);
+  });
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
 // The fields of a snapshot when the deck does not list them (those the
 // scene has, in this order).
 inline constexpr const char* kDefaultSnapshotFields[] = {"x",  "v",  "a",        "rho", "p", "e",     "c",         "m",
