@@ -14,6 +14,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -33,6 +34,7 @@
 #include "interrupt.hpp"
 #include "model_list.hpp"
 #include "sandbox_options.hpp"
+#include "suggest.hpp"
 
 namespace {
 
@@ -191,6 +193,27 @@ CLI::Validator positive_number() {
       "X > 0");
 }
 
+// CLI11 answers a misspelt option with "The following argument was not
+// expected: --thread"; this names the option meant. "" when every long
+// option of argv is one of the app's (the extra argument is something else).
+std::string unknown_long_options(const CLI::App& app, int argc, char** argv) {
+  std::vector<std::string> known;
+  for (const CLI::Option* o : app.get_options())
+    for (const auto& name : o->get_lnames()) known.push_back("--" + name);
+  std::string message;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;
+    if (arg.rfind("--", 0) != 0) continue;
+    const std::string name = arg.substr(0, arg.find('='));
+    if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+    message += "sphlua: unknown option " + name;
+    if (auto meant = sphlua::lua::closest(name, known)) message += " (did you mean " + *meant + "?)";
+    message += '\n';
+  }
+  return message.empty() ? message : message + "Run with --help for the options.\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -240,6 +263,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (dynamic_cast<const CLI::ExtrasError*>(&e))
+      if (const std::string message = unknown_long_options(app, argc, argv); !message.empty()) {
+        std::cerr << message;
+        return 2;
+      }
     const int code = app.exit(e);  // prints help, version or the error
     return code == 0 ? 0 : 2;
   }

@@ -141,3 +141,18 @@ TEST_CASE("sphlua --version, and bad command lines", "[cli]") {
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Contains("name=value"));
 }
+
+TEST_CASE("a misspelt command-line option names the one meant", "[cli]") {
+  auto r = test::run_sphlua("tests/lua/decks/tiny.lua --thread 1 --dry-run");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("sphlua: unknown option --thread (did you mean --threads?)"));
+  CHECK_THAT(r.err, Contains("--help"));
+  r = test::run_sphlua("tests/lua/decks/tiny.lua --dryrun --stesp=3");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("unknown option --dryrun (did you mean --dry-run?)"));
+  CHECK_THAT(r.err, Contains("unknown option --stesp (did you mean --steps?)"));
+  r = test::run_sphlua("tests/lua/decks/tiny.lua --zzzzzzzz --dry-run");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("unknown option --zzzzzzzz"));
+  CHECK_THAT(r.err, !Contains("did you mean"));
+}
