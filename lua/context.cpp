@@ -1,6 +1,9 @@
 #include "context.hpp"
 
+#include <iostream>
 #include <utility>
+
+#include "boundary.hpp"
 
 namespace sphlua::lua {
 
@@ -24,6 +27,12 @@ DeckContext& DeckContext::get(lua_State* L) {
 void DeckContext::install(lua_State* L) {
   lua_pushlightuserdata(L, this);
   lua_rawsetp(L, LUA_REGISTRYINDEX, &context_key);
+}
+
+void DeckContext::warn(lua_State* L, const std::string& text) {
+  const std::string message = where(L) + "warning: " + text;
+  record.warnings.push_back(message);
+  std::cerr << message << std::endl;
 }
 
 void DeckContext::note_error(ErrorKind kind, const char* message) {

@@ -38,6 +38,11 @@ struct DeckContext {
 
   SimState& sim(int id) { return *sims.at(static_cast<std::size_t>(id)); }
 
+  // A value the deck may use but that looks wrong (a unit slip): "file:line:
+  // warning: <text>" on stderr at once, and in record.warnings (summary.json).
+  // The deck goes on.
+  void warn(lua_State* L, const std::string& text);
+
   DeckConfig config;
   std::ostream& out;
   DeckRecord record;

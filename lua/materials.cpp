@@ -100,6 +100,9 @@ int material(lua_State* L) {
                                " EOS has no strength");
   }
   opt.finish();
+  for (const auto& w : material_warnings(spec.rho0, *find_eos(spec.eos.kind), spec.eos.params,
+                                         *find_strength(spec.strength.kind), spec.strength.params))
+    ctx.warn(L, "sph.material '" + spec.name + "': " + w);
 
   const int id = static_cast<int>(ctx.materials.size());
   ctx.materials.push_back({std::move(spec), where(L)});

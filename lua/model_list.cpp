@@ -26,10 +26,10 @@ void table(std::ostream& out, const std::vector<ParamSpec>& params) {
     out << "No parameters.\n\n";
     return;
   }
-  out << "| parameter | units | range | default | meaning |\n|---|---|---|---|---|\n";
+  out << "| parameter | units | range | default | plausible (warned outside) | meaning |\n|---|---|---|---|---|---|\n";
   for (const auto& p : params)
-    out << "| `" << p.key << "` | " << p.units << " | " << range_text(p) << " | " << default_text(p) << " | " << p.meaning
-        << " |\n";
+    out << "| `" << p.key << "` | " << p.units << " | " << range_text(p) << " | " << default_text(p) << " | "
+        << (p.plausible ? band_text(*p.plausible, p.units) : std::string("-")) << " | " << p.meaning << " |\n";
   out << "\n";
 }
 
@@ -44,7 +44,11 @@ void print_model_list(std::ostream& out) {
   }
   out << "## Strength models: `sph.material{ strength = { kind = ..., ... } }`\n\n";
   for (const auto& m : strength_models()) {
-    out << "### `" << m.kind << "` (" << m.title << ")\n\n" << m.summary << ".\n\n";
+    out << "### `" << m.kind << "` (" << m.title << ")\n\n" << m.summary << ".";
+    if (m.density && m.shear_wave_speed)
+      out << " A material with it is a solid: warned when `rho0` is outside " << band_text(*m.density, "kg/m^3")
+          << " or its shear wave speed sqrt(mu / rho0) outside " << band_text(*m.shear_wave_speed, "m/s") << ".";
+    out << "\n\n";
     table(out, m.params);
   }
   out << "## Optional passes: `sph.simulation{ <name> = { ... } }`\n\n";

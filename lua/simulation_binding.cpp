@@ -207,6 +207,8 @@ int simulation(lua_State* L) {
     OptionReader t = opt.table(m.name);
     sc.passes.push_back({m.name, read_params(t, m.params, std::string("pass '") + m.name + "'")});
     t.finish();
+    for (const auto& w : implausible_params(m.params, sc.passes.back().params))
+      ctx.warn(L, std::string("sph.simulation: ") + m.name + ": " + w);
   }
   opt.finish();
 

@@ -95,6 +95,7 @@ nlohmann::json summary_json(const DeckRecord& r) {
   for (const auto& [pass, seconds] : stats.pass_time_s) j["pass_time_s"][pass] = seconds;
   j["metrics"] = nlohmann::json::object();
   for (const auto& [name, value] : r.metrics) j["metrics"][name] = value;
+  j["warnings"] = r.warnings;
   return j;
 }
 

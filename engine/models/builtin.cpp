@@ -24,6 +24,8 @@ std::vector<StrengthModel> builtin_strength() {
   none.kind = "none";
   none.title = "none (hydrodynamic)";
   none.summary = "no deviatoric stress: a fluid";
+  none.density = std::nullopt;  // a fluid's, gas or liquid: any
+  none.shear_wave_speed = std::nullopt;
   return {
       none,
       strength_entry<ElasticStrength>(),

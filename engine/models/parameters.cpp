@@ -1,5 +1,6 @@
 #include "models/parameters.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -63,6 +64,74 @@ ParamSpec one_of(const char* key, const char* meaning, std::vector<const char*> 
   ParamSpec s = named(key, "-", meaning);
   s.words = std::move(words);
   return s;
+}
+
+ParamSpec plausible(ParamSpec spec, Plausible band) {
+  spec.plausible = band;
+  return spec;
+}
+
+namespace {
+}  // namespace
+
+std::string short_number(double v) {
+  std::string t = fmt::format("{:.3g}", v);
+  const auto e = t.find('e');
+  if (e == std::string::npos) return t;
+  std::string exponent = t.substr(e + 1);
+  const bool negative = exponent[0] == '-';
+  exponent.erase(0, exponent[0] == '+' || exponent[0] == '-' ? 1 : 0);
+  exponent.erase(0, std::min(exponent.find_first_not_of('0'), exponent.size() - 1));
+  return t.substr(0, e) + "e" + (negative ? "-" : "") + exponent;
+}
+
+namespace {
+
+struct Slip {
+  const char* unit;
+  double factor;  // SI value = deck value x factor, had the deck meant this unit
+};
+std::vector<Slip> slips_of(const std::string& units) {
+  if (units == "Pa") return {{"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}};
+  if (units == "kg/m^3") return {{"g/cm^3", 1e3}};
+  if (units == "m/s") return {{"km/s", 1e3}};
+  return {};
+}
+}  // namespace
+
+std::string band_text(const Plausible& band, const char* units) {
+  return short_number(band.lo) + " " + units + " to " + short_number(band.hi) + " " + units;
+}
+
+std::string implausibility(const std::string& key, const char* units, const Plausible& band, double v) {
+  if (v >= band.lo && v <= band.hi) return {};
+  std::string text = key + " = " + num(v) + " " + units + " is " + (v < band.lo ? "below " : "above ") + band.of + " (" +
+                     band_text(band, units) + ")";
+  const Slip* meant = nullptr;
+  double nearest = 0;
+  const auto slips = slips_of(units);
+  if (v > 0 && v < band.lo)
+    for (const Slip& s : slips) {
+      const double si = v * s.factor;
+      const double distance = std::abs(std::log(si / band.typical));
+      if (si >= band.lo && si <= band.hi && (!meant || distance < nearest)) {
+        meant = &s;
+        nearest = distance;
+      }
+    }
+  if (meant) text += std::string("; is it in ") + meant->unit + "?";
+  return text + " (the deck's units are SI)";
+}
+
+std::vector<std::string> implausible_params(const std::vector<ParamSpec>& schema, const ModelParams& p) {
+  std::vector<std::string> out;
+  for (const auto& s : schema) {
+    if (!s.plausible || !s.words.empty()) continue;
+    const auto it = p.numbers.find(s.key);
+    if (it == p.numbers.end()) continue;
+    if (std::string w = implausibility(s.key, s.units, *s.plausible, it->second); !w.empty()) out.push_back(std::move(w));
+  }
+  return out;
 }
 
 std::string range_text(const ParamSpec& s) {

@@ -1,5 +1,6 @@
 #include "models/registry.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <mutex>
 #include <stdexcept>
@@ -85,6 +86,34 @@ void register_pass(PassModel m) {
   std::lock_guard<std::mutex> lock(registry_mutex());
   if (find_pass(m.name)) throw std::invalid_argument(std::string("a pass named '") + m.name + "' is registered already");
   pass_list().push_back(std::move(m));
+}
+
+std::vector<std::string> material_warnings(double rho0, const EosModel& eos, const ModelParams& eos_params,
+                                           const StrengthModel& strength, const ModelParams& strength_params) {
+  std::vector<std::string> out = implausible_params(eos.params, eos_params);
+  for (auto& w : implausible_params(strength.params, strength_params)) out.push_back(std::move(w));
+  bool rho0_looks_right = true;
+  if (strength.density) {
+    std::string w = implausibility("rho0", "kg/m^3", *strength.density, rho0);
+    rho0_looks_right = w.empty();
+    if (!w.empty()) out.push_back(std::move(w));
+  }
+  const auto mu = strength_params.numbers.find("mu");
+  if (!strength.shear_wave_speed || mu == strength_params.numbers.end() || !rho0_looks_right) return out;
+  for (const auto& spec : strength.params)
+    if (spec.key == std::string("mu") && spec.plausible && !implausibility("mu", "Pa", *spec.plausible, mu->second).empty())
+      return out;  // mu's own warning says it
+  const Plausible& band = *strength.shear_wave_speed;
+  const double c = std::sqrt(mu->second / rho0);
+  if (c >= band.lo && c <= band.hi) return out;
+  std::string w = "rho0 = " + short_number(rho0) + " kg/m^3 and mu = " + short_number(mu->second) +
+                  " Pa give a shear wave speed sqrt(mu / rho0) = " + short_number(c) + " m/s, " +
+                  (c > band.hi ? "above " : "below ") + band.of + " (" + band_text(band, "m/s") + ")";
+  // rho0 in g/cm^3 makes it sqrt(1000) times too fast
+  const double c_slip = c / std::sqrt(1e3);
+  if (c > band.hi && c_slip >= band.lo && c_slip <= band.hi) w += "; is rho0 in g/cm^3?";
+  out.push_back(w + " (the deck's units are SI)");
+  return out;
 }
 
 std::string params_text(const std::vector<ParamSpec>& schema, const ModelParams& p) {

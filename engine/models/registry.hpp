@@ -70,6 +70,11 @@ struct StrengthModel {
   std::string (*check)(const ModelParams&, std::string* key) = nullptr;
   // The temperature the model defines, T = T_room + e / cv, if it defines one with these parameters.
   std::optional<Thermal> (*thermal)(const ModelParams&) = nullptr;
+  // A material with this model is a solid: the bands its rho0 and its shear
+  // wave speed sqrt(mu / rho0) plausibly fall in (material_warnings()).
+  // "none" (a fluid) has neither.
+  std::optional<Plausible> density = kSolidDensity;
+  std::optional<Plausible> shear_wave_speed = kSolidShearWaveSpeed;
   MaterialPassFactory<1> pass1 = nullptr;  // null: no pass ("none")
   MaterialPassFactory<2> pass2 = nullptr;
   MaterialPassFactory<3> pass3 = nullptr;
@@ -125,6 +130,15 @@ OptionalPassFactory<D> pass_for(const PassModel& m) {
   else if constexpr (D == 2) return m.pass2;
   else return m.pass3;
 }
+
+// What looks like a unit slip in a material's checked numbers, one warning
+// each (models/parameters.hpp, Plausible): a parameter of its EOS or
+// strength model outside its band; for a solid (a strength model's density
+// and shear_wave_speed) rho0 outside a solid's densities, and, where rho0
+// and mu each look right, sqrt(mu / rho0) outside a solid's shear wave
+// speeds. The values are valid: the run goes on.
+std::vector<std::string> material_warnings(double rho0, const EosModel& eos, const ModelParams& eos_params,
+                                           const StrengthModel& strength, const ModelParams& strength_params);
 
 // "K 1e+09, tension linear": a model's parameters as --dry-run prints them.
 std::string params_text(const std::vector<ParamSpec>& schema, const ModelParams& p);

@@ -13,7 +13,9 @@ struct LinearEos {
   static constexpr const char* kind = "linear";
   static constexpr const char* title = "linear";
   static constexpr const char* summary = "P = K (rho/rho0 - 1), independent of e";
-  static std::vector<ParamSpec> params() { return {positive("K", "Pa", "bulk modulus")}; }
+  static std::vector<ParamSpec> params() {
+    return {plausible(positive("K", "Pa", "bulk modulus"), {1e4, 1e13, 5e10, "any solid's or liquid's bulk modulus"})};
+  }
   LinearEos(const ModelParams& p, Real rho0_) : rho0(rho0_), K(p.number("K")) {}
   LinearEos(Real rho0_, Real K_) : rho0(rho0_), K(K_) {}
 

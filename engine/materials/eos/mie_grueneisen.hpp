@@ -19,7 +19,8 @@ struct MieGrueneisenEos {
   static constexpr const char* title = "Mie-Grueneisen";
   static constexpr const char* summary = "shock Hugoniot U_s = C + S u_p with a Grueneisen thermal term";
   static std::vector<ParamSpec> params() {
-    return {positive("C", "m/s", "bulk sound speed (Hugoniot intercept)"),
+    return {plausible(positive("C", "m/s", "bulk sound speed (Hugoniot intercept)"),
+                      {1e2, 3e4, 5e3, "any solid's or liquid's bulk sound speed"}),
             non_negative("S", "-", "Hugoniot slope"),
             non_negative("Gamma", "-", "Grueneisen coefficient"),
             one_of("tension", "tensile branch: a0 eta (linear, Libersky et al. 1993) or a0 eta^3 (the seed paper's)",

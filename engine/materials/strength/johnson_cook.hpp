@@ -17,8 +17,8 @@ struct JohnsonCookStrength {
   static constexpr const char* title = "Johnson-Cook";
   static constexpr const char* summary = "strain, strain-rate and thermal softening of the yield stress";
   static std::vector<ParamSpec> params() {
-    return {positive("mu", "Pa", "shear modulus"),
-            positive("A", "Pa", "yield stress at zero plastic strain"),
+    return {plausible(positive("mu", "Pa", "shear modulus"), kShearModulus),
+            plausible(positive("A", "Pa", "yield stress at zero plastic strain"), kYieldStress),
             non_negative("B", "Pa", "strain hardening coefficient"),
             positive("n", "-", "strain hardening exponent"),
             non_negative("C", "-", "strain-rate coefficient", 0.0),

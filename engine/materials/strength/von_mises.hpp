@@ -13,7 +13,8 @@ struct VonMisesStrength {
   static constexpr const char* title = "von Mises";
   static constexpr const char* summary = "radial return onto the von Mises yield surface, linear hardening";
   static std::vector<ParamSpec> params() {
-    return {positive("mu", "Pa", "shear modulus"), positive("yield", "Pa", "initial yield stress"),
+    return {plausible(positive("mu", "Pa", "shear modulus"), kShearModulus),
+            plausible(positive("yield", "Pa", "initial yield stress"), kYieldStress),
             non_negative("hardening", "Pa", "linear isotropic hardening modulus H: Y = yield + H eps_p", 0.0)};
   }
   template <class Use>

@@ -104,6 +104,7 @@ struct DeckRecord {
   std::string deck;
   std::map<std::string, ParamValue> parameters;  // after the overrides
   std::map<std::string, double> metrics;         // sim:report(name, value)
+  std::vector<std::string> warnings;             // "deck.lua:5: warning: ...": values accepted that look wrong (a unit slip)
   bool run_attempted = false;                    // a sim:run() reached the engine
   bool running = false;                          // a run is in progress (the summary says "running"); false once run() returns
   std::optional<RunStats> stats;                 // of the last run: complete, or where it stopped
