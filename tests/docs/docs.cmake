@@ -65,6 +65,24 @@ docs_plot("1-D snapshots, a strip of frames" docs_rods ${DOUT}/rods_v.png 1000x4
   snapshot ${DOUT}/rods --field v --frames 3 --png ${DOUT}/rods_v.png)
 docs_plot("2-D particles at true size, eps_p at two times" docs_disc ${DOUT}/disc_eps_p.png 1200x500 100
   snapshot ${DOUT}/disc --field eps_p --time 1e-5 5e-5 --png ${DOUT}/disc_eps_p.png)
+# A strip of frames at the default size (1200x800) and with --cols 2: a grid
+# that fills the picture (the tutorial's picture command), not one column
+# beside an empty half, nor rows with a band of nothing between them.
+foreach(layout "default" "cols2")
+  set(strip ${DOUT}/disc_strip_${layout}.png)
+  set(cols_arg)
+  if(layout STREQUAL "cols2")
+    set(cols_arg --cols 2)
+  endif()
+  add_test(NAME "plot: 2-D strip of 4 frames, ${layout} layout"
+    COMMAND ${PLOT} snapshot ${DOUT}/disc --field eps_p --frames 4 ${cols_arg} --png ${strip})
+  add_test(NAME "plot: 2-D strip of 4 frames, ${layout} layout, the frames fill the picture"
+    COMMAND ${PICTURE} ${strip} 1200 800 --min-colours 100 --panels 4)
+  set_tests_properties("plot: 2-D strip of 4 frames, ${layout} layout" PROPERTIES
+    FIXTURES_REQUIRED docs_disc FIXTURES_SETUP plot_strip_${layout})
+  set_tests_properties("plot: 2-D strip of 4 frames, ${layout} layout, the frames fill the picture" PROPERTIES
+    FIXTURES_REQUIRED plot_strip_${layout})
+endforeach()
 docs_plot("3-D slice, a tensor component" docs_t3d ${DOUT}/t3d_slice.png 600x900 60
   snapshot ${DOUT}/taylor3d --field S.zz --png ${DOUT}/t3d_slice.png)
 docs_plot("3-D projection" docs_t3d ${DOUT}/t3d_proj.png 700x700 60
