@@ -123,6 +123,27 @@ add_test(NAME "deck: noh post-shock density with the limited correction within 0
 set_tests_properties("deck: noh post-shock density with the limited correction within 0.3 % of AV alone's (3 % off without)"
   PROPERTIES FIXTURES_REQUIRED "noh_variable;noh_paper;noh_conservative;noh_unlimited")
 
+# decks/noh_cylindrical.lua (2-D, variable h, concentric rings of
+# particles): its exact solution and L1 error against tools/exact, and
+# convergence. Measured: post-shock density -15 % / -3.6 % / +0.7 % at 25 / 50
+# / 100 particles per radius, shock radius +12 % / +4.0 % / +1.4 %, L1 density
+# error 9.3 / 3.2 / 1.5 % (constant h at 50: -16 %, +9.5 %, 8.3 %).
+foreach(n 25 50)
+  add_test(NAME "deck: cylindrical noh at ${n} particles per radius runs"
+    COMMAND sphlua ${PROJECT_SOURCE_DIR}/decks/noh_cylindrical.lua n=${n} snapshots=1 --out ${NOH_OUT}/cylindrical_${n})
+  set_tests_properties("deck: cylindrical noh at ${n} particles per radius runs" PROPERTIES FIXTURES_SETUP noh_cyl_${n})
+endforeach()
+add_test(NAME "exact: cylindrical noh deck's solution and metrics against tools/exact"
+  COMMAND ${SPHLUA_SYSTEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_noh.py ${NOH_OUT}/cylindrical_50 cylindrical)
+set_tests_properties("exact: cylindrical noh deck's solution and metrics against tools/exact" PROPERTIES FIXTURES_REQUIRED noh_cyl_50)
+add_test(NAME "deck: cylindrical noh within 5 % at 50 particles per radius, converging"
+  COMMAND ${SPHLUA_SYSTEM_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary.py
+    A=${NOH_OUT}/cylindrical_25/summary.json B=${NOH_OUT}/cylindrical_50/summary.json
+    "abs(B.rho_post_err) < 0.05" "abs(B.shock_position_err) < 0.05" "B.l1_rho_rel < 0.04"
+    "B.l1_rho_rel < 0.5 * A.l1_rho_rel" "abs(B.rho_post_err) < 0.5 * abs(A.rho_post_err)" "B.u_post_max < 0.05")
+set_tests_properties("deck: cylindrical noh within 5 % at 50 particles per radius, converging"
+  PROPERTIES FIXTURES_REQUIRED "noh_cyl_25;noh_cyl_50")
+
 # decks/sedov.lua at 50 x 50 particles (2 s): xi0 and the exact radius
 # against tools/exact (check_sedov.py), and the shock radius. Measured: +2.4 %
 # with variable h (-1.8 % at n = 100), -7.5 % with constant h (-16 % at
