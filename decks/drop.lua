@@ -32,7 +32,7 @@ local p = sph.params{
   switch = "none",         -- "none" | "morris-monaghan" | "balsara" | "shock"
   alpha_min = 0.1,
   correction = "off", lambda = 1.0, form = "paper",
-  limiter = "shock", limiter_xi = 0.05,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
+  limiter = "shock", limiter_xi = 0.1,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
   artificial_stress = 0.0,   -- eps; 0 = off (dim > 1: needs the strength the deck gives)
   integrator = "leapfrog",
   lattice = "cubic",       -- "cubic" (square in 2-D) | "hexagonal" (2-D) | "fcc" | "hcp" (3-D) | "shells" (round surface)

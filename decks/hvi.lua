@@ -24,7 +24,7 @@ local p = sph.params{
   integrator = "leapfrog",   -- | "predictor-corrector"
   av = true, alpha = 1.0, beta = 1.5, eta = 0.1,
   correction = "off", lambda = 1.0, form = "paper",
-  limiter = "shock", limiter_xi = 0.05,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
+  limiter = "shock", limiter_xi = 0.1,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
   switch = "none",
   artificial_stress = 0.3,   -- eps; 0 = off
   xsph = 0.5,                -- eps; 0 = off

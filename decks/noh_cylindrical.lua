@@ -48,7 +48,7 @@ local p = sph.params{
   correction = "off",       -- | "shaw-reid"
   form = "paper",           -- | "conservative" | "shepard"
   limiter = "shock",        -- | "none"
-  limiter_xi = 0.05,
+  limiter_xi = 0.1,
   snapshots = 4,
 }
 

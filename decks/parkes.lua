@@ -33,7 +33,7 @@ local p = sph.params{
   integrator = "leapfrog",   -- | "predictor-corrector"
   av = true, alpha = 1.0, beta = 1.0,
   correction = "shaw-reid", lambda = 1.0, form = "paper",
-  limiter = "shock", limiter_xi = 0.05,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
+  limiter = "shock", limiter_xi = 0.1,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
   switch = "none",           -- | "morris-monaghan" | "balsara" (AV off in shear and rotation)
   continuity = "volume",
   gradient_correction = false,  -- Randles-Libersky correction of the velocity gradient

@@ -21,7 +21,7 @@ local p = sph.params{
   integrator = "leapfrog",   -- | "predictor-corrector"
   av = true, alpha = 1.0, beta = 1.0,
   correction = "off", lambda = 1.0, form = "paper",
-  limiter = "shock", limiter_xi = 0.05,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
+  limiter = "shock", limiter_xi = 0.1,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
   artificial_stress = 0.3,     -- eps; 0 = off
   xsph = 0.5,                  -- eps; 0 = off
   contact = "compression-only",

@@ -24,7 +24,7 @@ local p = sph.params{
   integrator = "leapfrog",   -- | "predictor-corrector"
   av = true, alpha = 1.0, beta = 1.0,
   correction = "shaw-reid", lambda = 1.0, form = "paper",
-  limiter = "shock", limiter_xi = 0.05,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
+  limiter = "shock", limiter_xi = 0.1,  -- the correction's shock limiter: "shock" | "none" (moves shocks)
   switch = "none",
   wall = "bonded",        -- plane kind: "bonded" | "wall" (compression-only, docs/contact.md)
   cfl = 0.3,

@@ -85,7 +85,7 @@ struct CorrectionSpec {
   double lambda = 1.0;
   CorrectionForm form = CorrectionForm::Paper;
   CorrectionLimiter limiter = CorrectionLimiter::Shock;
-  double shock_xi = 0.05;  // the compression number at which a pair's AV is half withheld from the correction
+  double shock_xi = 0.1;  // the compression number at which a pair's AV is half withheld from the correction
 };
 
 // How particles of different bodies interact (docs/formulation.md 9).

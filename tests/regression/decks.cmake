@@ -41,7 +41,7 @@ set_tests_properties("deck: rods --dry-run lists AV and correction passes" PROPE
 # correction smoothing the limited field; limiter=none lists neither.
 add_test(NAME "deck: rods --dry-run lists the correction's shock limiter" COMMAND sphlua ${RODS} --dry-run --out ${ROUT}/dry_lim)
 set_tests_properties("deck: rods --dry-run lists the correction's shock limiter" PROPERTIES
-  PASS_REGULAR_EXPRESSION "correction: shaw-reid, form paper, lambda 1, limiter shock \\(shock_xi 0.05\\)\n(.*\n)*.*\\] correction_limiter: .*\n(.*\n)*.*\\] correction: Shaw-Reid.*of the AV away from shocks")
+  PASS_REGULAR_EXPRESSION "correction: shaw-reid, form paper, lambda 1, limiter shock \\(shock_xi 0.1\\)\n(.*\n)*.*\\] correction_limiter: .*\n(.*\n)*.*\\] correction: Shaw-Reid.*of the AV away from shocks")
 add_test(NAME "deck: rods --dry-run with limiter=none lists no limiter"
   COMMAND sphlua ${RODS} limiter=none --dry-run --out ${ROUT}/dry_nolim)
 set_tests_properties("deck: rods --dry-run with limiter=none lists no limiter" PROPERTIES
