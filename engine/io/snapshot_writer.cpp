@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
@@ -160,21 +161,36 @@ bool valid_link_name(const std::string& s) { return !s.empty() && s != "." && s.
 // The core driver's own buffer, tracked through the file-image callbacks so
 // that the finished file is written straight from it (no copy of the image).
 // At the file's close the driver hands it back for freeing; it is kept
-// instead, for the caller to write, and freed with this struct.
+// instead, for the caller to write. Every block the driver took through these
+// callbacks and did not give back is freed with this struct: HDF5 may open a
+// file's driver more than once while creating it, and the block of a driver
+// closed early must not outlive the file (it leaked, one per index file).
 struct CoreBuffer {
-  void* mem = nullptr;
+  void* mem = nullptr;  // the image of the file closed last
   std::size_t size = 0;
+  std::vector<std::pair<void*, std::size_t>> live;  // blocks not given back
   CoreBuffer() = default;
   CoreBuffer(const CoreBuffer&) = delete;
   CoreBuffer& operator=(const CoreBuffer&) = delete;
-  ~CoreBuffer() { std::free(mem); }
+  ~CoreBuffer() {
+    for (auto& block : live) std::free(block.first);
+  }
+  std::pair<void*, std::size_t>* find(void* p) {
+    for (auto& block : live)
+      if (block.first == p) return &block;
+    return nullptr;
+  }
 };
 
 void* core_malloc(std::size_t size, H5FD_file_image_op_t, void* udata) {
   auto* b = static_cast<CoreBuffer*>(udata);
-  b->mem = std::malloc(size);
-  b->size = b->mem ? size : 0;
-  return b->mem;
+  void* p = std::malloc(size);
+  if (p) {
+    b->live.emplace_back(p, size);
+    b->mem = p;
+    b->size = size;
+  }
+  return p;
 }
 void* core_memcpy(void* dest, const void* src, std::size_t size, H5FD_file_image_op_t, void*) {
   return std::memcpy(dest, src, size);
@@ -182,13 +198,27 @@ void* core_memcpy(void* dest, const void* src, std::size_t size, H5FD_file_image
 void* core_realloc(void* ptr, std::size_t size, H5FD_file_image_op_t, void* udata) {
   auto* b = static_cast<CoreBuffer*>(udata);
   void* x = std::realloc(ptr, size);
-  if (x) { b->mem = x; b->size = size; }
+  if (x) {
+    if (auto* block = ptr ? b->find(ptr) : nullptr) *block = {x, size};
+    else b->live.emplace_back(x, size);
+    b->mem = x;
+    b->size = size;
+  }
   return x;
 }
 herr_t core_free(void* ptr, H5FD_file_image_op_t op, void* udata) {
   auto* b = static_cast<CoreBuffer*>(udata);
+  auto* block = b->find(ptr);
+  if (op == H5FD_FILE_IMAGE_OP_FILE_CLOSE && block) {  // kept for the caller; freed with b
+    b->mem = ptr;
+    b->size = block->second;
+    return 0;
+  }
+  if (block) {
+    *block = b->live.back();
+    b->live.pop_back();
+  }
   if (ptr == b->mem) {
-    if (op == H5FD_FILE_IMAGE_OP_FILE_CLOSE) return 0;  // kept for the caller
     b->mem = nullptr;
     b->size = 0;
   }
