@@ -64,6 +64,21 @@ Rotation multiply(const Rotation& a, const Rotation& b) {
   return c;
 }
 
+// The site s of the unrotated lattice, rotated by R about the origin, kept
+// when the shape contains it (decided at a nudged copy, so that a site on the
+// shape's boundary is decided the same way at every rotation and kind).
+void keep_site(const Shape& shape, int dim, double dx, const Rotation& R, const Vec3& origin, const Vec3& s,
+               std::vector<Vec3>& out) {
+  Vec3 p{0, 0, 0}, q{0, 0, 0};
+  for (int d = 0; d < dim; ++d) {
+    double w = 0;
+    for (int c = 0; c < dim; ++c) w += R[d][c] * s[c];
+    p[d] = origin[d] + w;
+    q[d] = nudged(p[d], dx);
+  }
+  if (shape.contains(q)) out.push_back(p);
+}
+
 // Concentric circles or spheres about the origin (lattice.hpp), kept where
 // the shape contains them.
 std::vector<Vec3> shell_fill(const Shape& shape, int dim, double dx, const Rotation& R, const Vec3& origin) {
@@ -89,7 +104,7 @@ std::vector<Vec3> shell_fill(const Shape& shape, int dim, double dx, const Rotat
                                 " gives more than 4e9 shell sites over the shape's bounds (check dx)");
   const double golden = kPi * (3.0 - std::sqrt(5.0));
   std::vector<Vec3> out;
-  Vec3 p{0, 0, 0}, q{0, 0, 0}, s{0, 0, 0};
+  Vec3 s{0, 0, 0};
   for (long k = 0; k < shells; ++k) {
     const double r = (static_cast<double>(k) + 0.5) * dx;
     const long count = std::max(1L, std::lround(dim == 2 ? 2 * kPi * r / dx : 4 * kPi * r * r / (dx * dx)));
@@ -102,13 +117,7 @@ std::vector<Vec3> shell_fill(const Shape& shape, int dim, double dx, const Rotat
         const double rho = std::sqrt(std::max(0.0, 1 - z * z)), a = golden * static_cast<double>(i);
         s = {r * rho * std::cos(a), r * rho * std::sin(a), r * z};
       }
-      for (int d = 0; d < dim; ++d) {
-        double w = 0;
-        for (int c = 0; c < dim; ++c) w += R[d][c] * s[c];
-        p[d] = origin[d] + w;
-        q[d] = nudged(p[d], dx);
-      }
-      if (shape.contains(q)) out.push_back(p);
+      keep_site(shape, dim, dx, R, origin, s, out);
     }
   }
   return out;
@@ -249,7 +258,7 @@ std::vector<Vec3> lattice_fill(const Shape& shape, int dim, const LatticeSpec& l
   }
 
   std::vector<Vec3> out;
-  Vec3 p{0, 0, 0}, q{0, 0, 0}, s{0, 0, 0};
+  Vec3 s{0, 0, 0};
   for (long l = k_lo[2]; l <= k_hi[2]; ++l) {
     s[2] = dim > 2 ? (static_cast<double>(l) + 0.5) * g.cz : 0.0;
     for (long j = k_lo[1]; j <= k_hi[1]; ++j) {
@@ -257,13 +266,7 @@ std::vector<Vec3> lattice_fill(const Shape& shape, int dim, const LatticeSpec& l
       const double fx = g.fx(j, l);
       for (long i = k_lo[0]; i <= k_hi[0]; ++i) {
         s[0] = (static_cast<double>(i) + fx) * g.cx;
-        for (int d = 0; d < dim; ++d) {
-          double w = 0;
-          for (int a = 0; a < dim; ++a) w += R[d][a] * s[a];
-          p[d] = origin[d] + w;
-          q[d] = nudged(p[d], dx);
-        }
-        if (shape.contains(q)) out.push_back(p);
+        keep_site(shape, dim, dx, R, origin, s, out);
       }
     }
   }
