@@ -11,6 +11,8 @@
 --   sphlua decks/taylor2d.lua rotation=30    the lattice turned by 30 degrees
 --   sphlua decks/taylor2d.lua lattice=hexagonal rotation=45
 --   sphlua decks/taylor2d.lua wall=wall         a compression-only wall (docs/contact.md)
+--   sphlua decks/taylor2d.lua wall=body         no plane: the bar meets its mirror image
+--   sphlua decks/taylor2d.lua hdx=1.3           a narrower kernel (see below)
 --
 -- The wall is a mirror plane at y = 0, bonded by default (it acts in
 -- tension too, as the deck's references were computed); the bar's first
@@ -25,7 +27,7 @@ local p = sph.params{
   v0 = 200.0,
   rho0 = 7850.0, mu = 80e9, yield = 0.6e9,
   C = 3630.0, S = 1.8, Gamma = 1.81,
-  hdx = 1.3, kernel = "cubic-spline",
+  hdx = 2.0, kernel = "cubic-spline",
   integrator = "leapfrog",   -- | "predictor-corrector"
   av = true, alpha = 1.0, beta = 1.0,
   correction = "shaw-reid", lambda = 1.0, form = "paper",
@@ -33,6 +35,7 @@ local p = sph.params{
   xsph = 0.0,
   friction = 0.0,            -- Coulomb coefficient of the wall; 0 = frictionless
   wall = "bonded",           -- plane kind: "bonded" | "wall" (compression-only, docs/contact.md)
+                             -- | "body": no plane, the bar's mirror image as a second bar (contact between bodies)
   planar = "plane-strain",   -- | "plane-stress"
   gradient_correction = false,  -- Randles-Libersky correction of the velocity gradient
   cfl = 0.3,
@@ -70,14 +73,29 @@ local bar = sim:body{ name = "bar", material = steel, dx = dx,
   shape = sph.rectangle{ min = { -p.W / 2 - dx / 2, lift }, max = { -p.W / 2 + (nx - 0.5) * dx, ny * dx + lift } },
   lattice = not default_lattice and { kind = p.lattice, rotation = p.rotation } or nil,
   velocity = { 0, -p.v0 } }
-sim:plane{ name = "wall", point = { 0, 0 }, normal = { 0, 1 }, kind = p.wall, slip = "free-slip", friction = p.friction }
+if p.wall == "body" then
+  -- two bars meet as a bar meets a frictionless wall that cannot pull
+  if not default_lattice then error("wall = \"body\" takes the default lattice only (its image is filled from the other side)") end
+  if p.friction > 0 then error("wall = \"body\" is frictionless: friction applies to a plane") end
+  sim:body{ name = "image", material = steel, dx = dx,
+    shape = sph.rectangle{ min = { -p.W / 2 - dx / 2, -ny * dx }, max = { -p.W / 2 + (nx - 0.5) * dx, 0 } },
+    velocity = { 0, p.v0 } }
+else
+  sim:plane{ name = "wall", point = { 0, 0 }, normal = { 0, 1 }, kind = p.wall, slip = "free-slip", friction = p.friction }
+end
 
-local ke0
+-- The bar's length is its particles' extent plus what the extent misses at
+-- the two ends, taken at the start: dx on the square lattice (half a
+-- spacing at each end), less on a rotated one, whose extreme sites lie
+-- nearer the faces (the extent plus dx would read a 30-degree bar 1.4 %
+-- long before it moves).
+local ke0, end_gaps
 sim:on_step{ every = 20, function(s)
-  local ke = s:kinetic_energy()
+  local ke = s:kinetic_energy(bar)
   ke0 = ke0 or ke
+  end_gaps = end_gaps or ny * dx - (s:max("y", bar) - s:min("y", bar))
   s:record("ke_fraction", ke / ke0)
-  s:record("length", s:max("y") - s:min("y") + dx)
+  s:record("length", s:max("y", bar) - s:min("y", bar) + end_gaps)
 end }
 
 -- the heat friction makes (its power integrated over time)
@@ -93,10 +111,10 @@ end
 sim:run()
 
 local final = sim:state()
-local ymin = final:min("y")
-local length = final:max("y") - ymin + dx
+local ymin = final:min("y", bar)
+local length = final:max("y", bar) - ymin + end_gaps
 -- the face: the particles of the first two rows
-local xs, ys = final:values("x"), final:values("y")
+local xs, ys = final:values("x", bar), final:values("y", bar)
 local lo, hi = math.huge, -math.huge
 for i = 1, #xs do
   if ys[i] < ymin + 1.5 * dx then lo, hi = math.min(lo, xs[i]), math.max(hi, xs[i]) end
@@ -108,5 +126,5 @@ sim:report("final_length_mm", length * 1e3)
 sim:report("face_width", face / (nx * dx))
 sim:report("face_width_mm", face * 1e3)
 sim:report("ke_fraction_final", kef[#kef])
-sim:report("max_eps_p", final:max("eps_p"))
+sim:report("max_eps_p", final:max("eps_p", bar))
 if p.friction > 0 then sim:report("friction_heat_fraction", heat / ke0) end

@@ -58,7 +58,9 @@ def run_one(exe, out, kind, rot, dx, extra):
     if not os.path.exists(summary) or not (os.path.exists(shape) or have_snapshot):
         t0 = time.time()
         try:
-            sphlua_run.run_deck(exe, DECK, out=d, extra=args[2:-2])
+            # one engine thread a run: the runs go side by side (--jobs), and
+            # OpenMP threads spinning on a shared core make a run many times slower
+            sphlua_run.run_deck(exe, DECK, out=d, extra=args[2:-2], env={"OMP_NUM_THREADS": "1"})
         except sphlua_run.RunFailed as e:
             return {"name": name, "kind": kind, "rotation": rot, "dx": dx, "ok": False,
                     "error": e.output.strip().splitlines()[-1:], "command": " ".join(args[1:])}
@@ -129,6 +131,13 @@ def main(argv=None):
         bw = " | ".join(f"{r[f'width_{k}dx']:.3f}" if r.get(f"width_{k}dx") else "-" for k in BANDS)
         L.append(f"| {r['kind']} | {r['rotation']:g} | {r['dx'] * 1e3:.4g} | {r['particles']} | "
                  f"{r['final_length']:.4f} | {r['face_width']:.4f} | {ld} | {fd} | {bw} |")
+    L += ["", "Largest difference from the square, unrotated lattice, over the other lattices:", "",
+          "| dx [mm] | runs | length | face |", "|---|---|---|---|"]
+    for dx in dxs:
+        d = [r for r in rows if r["dx"] == dx and "length_diff" in r and not (r["kind"] == "square" and r["rotation"] == 0)]
+        if d:
+            L.append(f"| {dx * 1e3:.4g} | {len(d)} | {100 * max(abs(r['length_diff']) for r in d):.2f} % | "
+                     f"{100 * max(abs(r['face_diff']) for r in d):.2f} % |")
     L += ["", "Commands:", ""] + [f"    {r['command']}" for r in rows]
     with open(os.path.join(a.out, "table.md"), "w") as f:
         f.write("\n".join(L) + "\n")

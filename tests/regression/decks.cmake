@@ -193,24 +193,56 @@ sphlua_deck_check("deck: rings, conservative correction keeps momentum and energ
     "C.momentum_drift_max < 1e-12" "C.energy_drift_max < 2e-4" "P.energy_drift_max > 10 * C.energy_drift_max"
     "P.momentum_drift_max > 1e-6")
 
-# P4 at the default (PySPH's) resolution, dx = 0.385 mm, AV + correction: the
-# bar comes to rest, and its final length and face width lie in a band from
-# the convergence study (docs/validation.md P4: L/L0 0.832, 0.810, 0.797 and face/W0 2.35,
-# 2.55, 2.58 at dx = 0.77, 0.385, 0.19 mm; Richardson's estimate of the limit
-# L/L0 = 0.78). AV alone gives 0.842 and 2.23 here (more of the kinetic
-# energy heats instead of deforming), outside the band; PySPH on the same
-# input does not come to rest (it springs back off the wall).
+# P4 at the default (PySPH's) resolution, dx = 0.385 mm, hdx = 2, AV +
+# correction: the bar comes to rest, and its final length and face width lie
+# in a band from the convergence study (docs/validation.md P4: L/L0 0.828,
+# 0.817, 0.812, 0.810 and face/W0 2.10, 2.27, 2.34, 2.35 at dx = 0.77, 0.385,
+# 0.19, 0.096 mm; Richardson's estimate of the limit L/L0 = 0.809, face/W0
+# 2.35). AV alone gives 0.853 and 1.93 here (more of the kinetic energy heats
+# instead of deforming), outside the band; PySPH on the same input does not
+# come to rest (it springs back off the wall).
 set(TAYLOR2D ${PROJECT_SOURCE_DIR}/decks/taylor2d.lua)
 sphlua_deck_run("deck: taylor2d comes to rest" taylor2d ${TAYLOR2D} snapshots=1)
 sphlua_deck_check("deck: taylor2d final shape inside the convergence band" "taylor2d"
   T=${ROUT}/taylor2d/summary.json
-    "T.ke_fraction_final < 0.01" "0.78 <= T.final_length <= 0.83" "2.4 <= T.face_width <= 2.7")
+    "T.ke_fraction_final < 0.01" "0.80 <= T.final_length <= 0.83" "2.15 <= T.face_width <= 2.45")
+
+# The lattice's orientation: the bar filled on a square lattice turned by 30
+# degrees and on a hexagonal one turned by 45 ends within 1 % of the
+# unrotated square lattice's length and 3 % of its face width (measured at
+# this dx: 0.16 % and 0.59 %, 0.46 % and 1.60 %; results/lattice_rotation/).
+# With hdx = 1.3 the square lattice tears along its columns under the face
+# and the face differs by 8-10 %; and the length, read as the extent plus
+# dx, read a turned bar 1.4 % long before it moved.
+sphlua_deck_run("deck: taylor2d, square lattice turned by 30 degrees" taylor2d_rot30 ${TAYLOR2D} rotation=30 snapshots=1)
+sphlua_deck_run("deck: taylor2d, hexagonal lattice turned by 45 degrees" taylor2d_hex45 ${TAYLOR2D}
+  lattice=hexagonal rotation=45 snapshots=1)
+sphlua_deck_check("deck: taylor2d's final shape does not depend on the lattice's orientation"
+  "taylor2d;taylor2d_rot30;taylor2d_hex45"
+  T=${ROUT}/taylor2d/summary.json R=${ROUT}/taylor2d_rot30/summary.json H=${ROUT}/taylor2d_hex45/summary.json
+    "abs(R.final_length / T.final_length - 1) < 0.01" "abs(R.face_width / T.face_width - 1) < 0.03"
+    "abs(H.final_length / T.final_length - 1) < 0.01" "abs(H.face_width / T.face_width - 1) < 0.03"
+    "R.ke_fraction_final < 0.01" "H.ke_fraction_final < 0.01")
+
+# A compression-only wall is frictionless contact that cannot pull: the bar
+# on it ends as the bar against its own mirror image, two bodies meeting by
+# the contact between bodies (another rule, reached by another path).
+# Measured at dx = 0.77 mm: faces 2.10345 and 2.10341 W0, lengths 0.8405 and
+# 0.8410 L0.
+sphlua_deck_run("deck: taylor2d coarse, compression-only wall" taylor2d_coarse_wall ${TAYLOR2D}
+  dx=0.00077 wall=wall snapshots=1)
+sphlua_deck_run("deck: taylor2d coarse, against its mirror image" taylor2d_coarse_image ${TAYLOR2D}
+  dx=0.00077 wall=body snapshots=1)
+sphlua_deck_check("deck: taylor2d on a compression-only wall ends as against its own image"
+  "taylor2d_coarse_wall;taylor2d_coarse_image"
+  W=${ROUT}/taylor2d_coarse_wall/summary.json B=${ROUT}/taylor2d_coarse_image/summary.json
+    "abs(B.final_length / W.final_length - 1) < 0.003" "abs(B.face_width / W.face_width - 1) < 0.003")
 
 # P4 with Coulomb friction on the wall (mu = 0.3), at the coarse dx = 0.77 mm
-# (0.7 s a run): friction holds the face back, so it spreads less than on the
+# (0.6 s a run): friction holds the face back, so it spreads less than on the
 # frictionless wall, and the heat it makes is a visible part of the impact
-# energy. Measured: face/W0 2.31 frictionless, 1.75 with mu = 0.3, friction
-# heat 9 % of the initial kinetic energy.
+# energy. Measured: face/W0 2.10 frictionless, 1.64 with mu = 0.3, friction
+# heat 8.7 % of the initial kinetic energy.
 sphlua_deck_run("deck: taylor2d coarse, frictionless wall" taylor2d_coarse ${TAYLOR2D} dx=0.00077 snapshots=1)
 sphlua_deck_run("deck: taylor2d coarse, wall friction 0.3" taylor2d_friction ${TAYLOR2D} dx=0.00077 snapshots=1 friction=0.3)
 sphlua_deck_check("deck: taylor2d wall friction narrows the face" "taylor2d_coarse;taylor2d_friction"
