@@ -10,8 +10,8 @@
 
 #include "kernels/cubic_spline.hpp"
 #include "neighbors/pair_list.hpp"
-#include "physics/continuity_pass.hpp"
 #include "physics/gradient_correction_pass.hpp"
+#include "pipeline/pass_factories.hpp"
 #include "test_support.hpp"
 
 using namespace sphlua;
@@ -24,6 +24,7 @@ struct Block {
   using Mat = typename Dim<D>::Mat;
   Particles<D> P;
   PairList<D> pairs;
+  PairStore<D> store;  // the dimension's policy (1-D, 2-D store: neighbors/pair_store.hpp)
   std::vector<unsigned char> active, closed;
   std::vector<Vec> bf, bpf;
   std::vector<Mat> sw;
@@ -51,6 +52,7 @@ struct Block {
     }
     pairs.template build<CubicSpline<D>>(P.x, P.h, P.owned);
     ctx = std::make_unique<StepContext<D>>(StepContext<D>{P, pairs, active, bf, bpf, closed, sw, 0.0});
+    ctx->store = &store;
   }
   // worst relative error |L_i - A| / |A| over the particles
   Real worst(const Mat& A) const {
@@ -68,14 +70,21 @@ typename Dim<D>::Mat some_gradient() {
   return A;
 }
 
+// The velocity gradient L of the engine's continuity pass (the library's
+// variant for strength, so this file compiles no pair loop of its own).
+template <int D>
+std::unique_ptr<Pass<D>> continuity_with_gradient() {
+  return make_continuity_pass<D>(PairFlags{.strength = true}, PairPassOptions{}, nullptr);
+}
+
 template <int D>
 void check_linear_field(int n, Real jitter) {
   const typename Dim<D>::Mat A = some_gradient<D>();
   Block<D> plain(n, A, jitter), corrected(n, A, jitter);
-  ContinuityPass<D, PairFlags{.strength = true}, false> continuity;
+  const auto continuity = continuity_with_gradient<D>();
   GradientCorrectionPass<D> correction;
-  continuity.run(*plain.ctx);
-  continuity.run(*corrected.ctx);
+  continuity->run(*plain.ctx);
+  continuity->run(*corrected.ctx);
   correction.run(*corrected.ctx);
   INFO("D = " << D << ", " << plain.P.owned << " particles, jitter " << jitter);
   CHECK(correction.fallbacks() == 0);
@@ -112,9 +121,9 @@ TEST_CASE("gradient correction: a nearly singular B keeps the plain gradient", "
     two.P.h[k] = 0.13;
   }
   two.pairs.build<CubicSpline<2>>(two.P.x, two.P.h, two.P.owned);
-  ContinuityPass<2, PairFlags{.strength = true}, false> continuity;
+  const auto continuity = continuity_with_gradient<2>();
   GradientCorrectionPass<2> correction;
-  continuity.run(*two.ctx);
+  continuity->run(*two.ctx);
   const Mat before = two.P.L[0];
   correction.run(*two.ctx);
   CHECK(correction.fallbacks() == 2);

@@ -13,10 +13,11 @@
 #include <random>
 #include <vector>
 
-#include "neighbors/neighbour_pass.hpp"
+#include "kernels/cubic_spline.hpp"
 #include "physics/continuity_pass.hpp"
 #include "physics/momentum_pass.hpp"
 #include "physics/work_pass.hpp"
+#include "pipeline/pass_factories.hpp"
 
 using namespace sphlua;
 
@@ -84,22 +85,51 @@ struct Result {
   std::vector<Mat> L;
 };
 
+// The three pair passes of one policy. Storing (what 2-D scenes run): the
+// engine library's own variants, from its factories; recomputing (what 3-D
+// runs): instantiated here for D = 2, which the library does not build.
+struct PairPasses {
+  std::unique_ptr<Pass<2>> continuity, momentum, work;
+};
+
+PairPassOptions pass_options() {
+  PairPassOptions o;
+  o.av = ViscosityParams{1.0, 1.5, 0.1};
+  o.art_stress_w_dx = CubicSpline<2>::W(1.0 / Blocks::hdx, 1.0);
+  o.art_stress_n = 4.0;
+  o.xsph_eps = 0.5;
+  o.hdx = Blocks::hdx;
+  o.contact = true;
+  o.multibody = true;
+  return o;
+}
+
+template <PairFlags F, bool Store>
+PairPasses pair_passes(const PairPassOptions& o) {
+  if constexpr (Store) {
+    static_assert(kStorePairs<2>, "the library's 2-D variants store");
+    return {make_continuity_pass<2>(F, o, nullptr), make_momentum_pass<2>(F, o), make_work_pass<2>(F, o)};
+  } else {
+    const auto asw = o.art_stress_weight<2>();
+    return {std::make_unique<ContinuityPass<2, F, false>>(o.hdx, o.contact),
+            std::make_unique<MomentumPass<2, F, false>>(o.av, asw, o.activity(), o.multibody),
+            std::make_unique<WorkPass<2, F, false>>(o.av, asw, o.xsph_eps, o.activity())};
+  }
+}
+
 // One force evaluation (neighbours, continuity, momentum), a kick, and the
 // next step's work pass on the old pairs, under one policy.
 template <PairFlags F, bool Store>
 Result<F, Store> evaluate() {
   Blocks s(F);
-  const ViscosityParams av{1.0, 1.5, 0.1};
-  const ArtificialStressWeight<2> asw{CubicSpline<2>::W(1.0 / Blocks::hdx, 1.0), 4.0};
-  NeighbourPass<2, CubicSpline<2>> neighbours(0.2, Store);
-  ContinuityPass<2, F, Store> continuity(Blocks::hdx, true);
-  MomentumPass<2, F, Store> momentum(av, asw, true, true);
-  WorkPass<2, F, Store> work(av, asw, 0.5, true);
-  neighbours.run(*s.ctx);
-  continuity.run(*s.ctx);
-  momentum.run(*s.ctx);
+  const PairPassOptions o = pass_options();
+  const auto neighbours = make_neighbour_pass<2>(false, 0.2, Store);
+  const PairPasses passes = pair_passes<F, Store>(o);
+  neighbours->run(*s.ctx);
+  passes.continuity->run(*s.ctx);
+  passes.momentum->run(*s.ctx);
   for (std::size_t i = 0; i < s.P.owned; ++i) s.P.v[i] += 1e-8 * s.P.a[i];
-  work.run(*s.ctx);
+  passes.work->run(*s.ctx);
   Result<F, Store> r;
   r.drho = s.P.drho;
   r.de_new = s.P.de_new;
