@@ -15,6 +15,12 @@ target_link_libraries(unit_tests PRIVATE sphlua_engine hdf5::hdf5 catch_main)
 # The tests' own code, the pair-loop templates they instantiate included,
 # builds at -O1: a third less compile time, and its speed does not matter.
 sphlua_optimise_lightly(unit_tests)
+# Eight test files to a unit: the engine's headers, Catch2's templates and
+# the instantiations the files share are compiled once per unit instead of
+# once per file (about half the CPU time of the files compiled alone). A
+# test file keeps its helpers in an anonymous namespace, so two files of a
+# unit must not give one the same name (a compile error says which).
+set_target_properties(unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" LABELS fast)
 # Catch2's single header and Eigen are most of each test file's compile
 # time: parsed once per target.
@@ -29,6 +35,8 @@ if(SPHLUA_LUA_TESTS)
   # code (Catch2's assertions, json, Lua calls) builds unoptimised: a third
   # less compile time than -O1, and the tests run as fast.
   target_compile_options(lua_tests PRIVATE $<$<CONFIG:Release>:-O0>)
+  # eight files to a unit, as unit_tests
+  set_target_properties(lua_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   target_precompile_headers(lua_tests PRIVATE <catch2/catch.hpp> <nlohmann/json.hpp> <lua.hpp> <Eigen/Core> <filesystem> <string> <vector>)
   target_compile_definitions(lua_tests PRIVATE
     SPHLUA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPHLUA_EXE="$<TARGET_FILE:sphlua>")

@@ -16,12 +16,6 @@ using test::run_text;
 namespace {
 
 // Asserts that the deck failed with kind `kind` and returns its message.
-std::string failure(const test::DeckOutcome& o, ErrorKind kind = ErrorKind::Option) {
-  INFO(o.message);
-  CHECK_FALSE(o.ok);
-  CHECK(static_cast<int>(o.kind) == static_cast<int>(kind));
-  return o.message;
-}
 
 }  // namespace
 

@@ -12,13 +12,6 @@ using test::run_text;
 
 namespace {
 
-std::string failure(const test::DeckOutcome& o) {
-  INFO(o.message);
-  CHECK_FALSE(o.ok);
-  CHECK(static_cast<int>(o.kind) == static_cast<int>(ErrorKind::Option));
-  return o.message;
-}
-
 // Line 1: materials; line 2: the simulation; line 3: the body with `opts`;
 // then a check at step 0 of every particle against `check(x, rho, e, p, m)`,
 // which returns an error text or nil.

@@ -39,13 +39,6 @@ std::map<std::string, double> metrics(const std::string& name, const std::string
   return o.record.metrics;
 }
 
-std::string failure(const test::DeckOutcome& o) {
-  INFO(o.message);
-  CHECK_FALSE(o.ok);
-  CHECK(static_cast<int>(o.kind) == static_cast<int>(ErrorKind::Option));
-  return o.message;
-}
-
 }  // namespace
 
 TEST_CASE("a hexagonal or rotated body has the shape's mass and h of its number density", "[lattice]") {

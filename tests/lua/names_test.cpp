@@ -14,13 +14,6 @@ using test::run_text;
 
 namespace {
 
-std::string failure(const test::DeckOutcome& o, ErrorKind kind) {
-  INFO(o.message);
-  CHECK_FALSE(o.ok);
-  CHECK(static_cast<int>(o.kind) == static_cast<int>(kind));
-  return o.message;
-}
-
 // How often `word` appears in `text` as a whole name ("a, b, c", "'b'").
 int listed(const std::string& text, const std::string& word) {
   int n = 0;

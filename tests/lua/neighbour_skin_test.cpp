@@ -41,13 +41,6 @@ sim:report("ymin", s:min("y", b))
 )";
 }
 
-std::string failure(const test::DeckOutcome& o) {
-  INFO(o.message);
-  CHECK_FALSE(o.ok);
-  CHECK(static_cast<int>(o.kind) == static_cast<int>(ErrorKind::Option));
-  return o.message;
-}
-
 }  // namespace
 
 TEST_CASE("neighbour_skin is checked", "[options][neighbours]") {

@@ -13,13 +13,6 @@ using test::run_text;
 
 namespace {
 
-std::string failure(const test::DeckOutcome& o) {
-  INFO(o.message);
-  CHECK_FALSE(o.ok);
-  CHECK(static_cast<int>(o.kind) == static_cast<int>(ErrorKind::Option));
-  return o.message;
-}
-
 // A 2-D block of 10 x 6 particles, stored `order`, with `reorder`.
 std::string block(const std::string& sim_options, const std::string& body_options = "") {
   return R"(

@@ -1,5 +1,6 @@
 #include "support.hpp"
 
+#include <catch2/catch.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -105,6 +106,13 @@ DeckOutcome run_deck(const std::string& path, const DeckOptions& options) {
 
 DeckOutcome run_text(const std::string& name, const std::string& text, const DeckOptions& options) {
   return run_deck(write_file(scratch_dir("deck") / name, text).string(), options);
+}
+
+std::string failure(const DeckOutcome& o, sphlua::lua::ErrorKind kind) {
+  INFO(o.message);
+  CHECK_FALSE(o.ok);
+  CHECK(static_cast<int>(o.kind) == static_cast<int>(kind));
+  return o.message;
 }
 
 }  // namespace test

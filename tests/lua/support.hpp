@@ -55,6 +55,10 @@ DeckOutcome run_deck(const std::string& path, const DeckOptions& options = {});
 // Writes `text` to <scratch>/<name> and runs it.
 DeckOutcome run_text(const std::string& name, const std::string& text, const DeckOptions& options = {});
 
+// Checks that the deck failed with an error of `kind` and returns its
+// message, for the test to check what it names.
+std::string failure(const DeckOutcome& o, sphlua::lua::ErrorKind kind = sphlua::lua::ErrorKind::Option);
+
 // A material and a 1-D simulation with one small bar, for decks that test
 // something else: defines locals `al`, `sim`, `bar`.
 extern const char* const bar_1d;

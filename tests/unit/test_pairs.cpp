@@ -17,7 +17,7 @@ using namespace sphlua;
 namespace {
 
 template <int D>
-using Vec = typename Dim<D>::Vec;
+using VecOf = typename Dim<D>::Vec;
 
 struct Ref {
   double W, F;
@@ -26,7 +26,7 @@ struct Ref {
 // Brute force: every i < j with r_ij < 2 h_ij, h_ij = (h_i + h_j)/2, and
 // i < owned (entries from `owned` on are ghosts: no ghost-ghost pairs).
 template <int D>
-std::map<std::pair<int, int>, Ref> brute_force(const std::vector<Vec<D>>& x, const std::vector<double>& h,
+std::map<std::pair<int, int>, Ref> brute_force(const std::vector<VecOf<D>>& x, const std::vector<double>& h,
                                                std::size_t owned) {
   using K = CubicSpline<D>;
   std::map<std::pair<int, int>, Ref> out;
@@ -42,7 +42,7 @@ std::map<std::pair<int, int>, Ref> brute_force(const std::vector<Vec<D>>& x, con
 }
 
 template <int D>
-void compare(const std::vector<Vec<D>>& x, const std::vector<double>& h, std::size_t owned) {
+void compare(const std::vector<VecOf<D>>& x, const std::vector<double>& h, std::size_t owned) {
   PairList<D> list;
   list.template build<CubicSpline<D>>(x, h, owned);
   const std::vector<Pair<D>> pairs = list.all();
@@ -78,10 +78,10 @@ void compare(const std::vector<Vec<D>>& x, const std::vector<double>& h, std::si
 }
 
 template <int D>
-void random_cloud(std::mt19937& rng, int n, double hlo, double hhi, std::vector<Vec<D>>& x, std::vector<double>& h) {
+void random_cloud(std::mt19937& rng, int n, double hlo, double hhi, std::vector<VecOf<D>>& x, std::vector<double>& h) {
   std::uniform_real_distribution<double> ux(0.0, 1.0), uh(hlo, hhi);
   for (int k = 0; k < n; ++k) {
-    Vec<D> p;
+    VecOf<D> p;
     for (int d = 0; d < D; ++d) p[d] = ux(rng);
     x.push_back(p);
     h.push_back(uh(rng));
@@ -95,13 +95,13 @@ TEMPLATE_TEST_CASE_SIG("pairs: cell list equals brute force on random points wit
   std::mt19937 rng(12345 + D);
   const int n = D == 1 ? 300 : D == 2 ? 600 : 1200;
   const double hlo = D == 1 ? 0.004 : D == 2 ? 0.01 : 0.03;
-  std::vector<Vec<D>> x;
+  std::vector<VecOf<D>> x;
   std::vector<double> h;
   random_cloud<D>(rng, n, hlo, 3 * hlo, x, h);
   // a coincident pair (r = 0, F = 0) and points on the bounding box faces
   x.push_back(x[7]);
   h.push_back(h[7]);
-  Vec<D> corner = Vec<D>::Zero(), far = Vec<D>::Ones();
+  VecOf<D> corner = VecOf<D>::Zero(), far = VecOf<D>::Ones();
   x.push_back(corner); h.push_back(hlo);
   x.push_back(far); h.push_back(3 * hlo);
   compare<D>(x, h, x.size());
@@ -113,14 +113,14 @@ TEMPLATE_TEST_CASE_SIG("pairs: a far outlier (sparse cell path) changes nothing"
   std::mt19937 rng(777 + D);
   const int n = D == 1 ? 200 : D == 2 ? 400 : 800;
   const double hlo = D == 1 ? 0.005 : D == 2 ? 0.015 : 0.04;
-  std::vector<Vec<D>> x;
+  std::vector<VecOf<D>> x;
   std::vector<double> h;
   random_cloud<D>(rng, n, hlo, 2 * hlo, x, h);
   // Outliers 1e4 away: the grid has (1e4 / (2 hmax))^D cells, far more than
   // 8 N + 1024, so the build takes the hash-map path. Two of them close to
   // each other, so that pairs are found in the far cells too: the three
   // are mutual neighbours (r = 1.5, 1.2, 2.7 hlo against reach 2, 3, 3 hlo).
-  Vec<D> o = Vec<D>::Constant(1e4);
+  VecOf<D> o = VecOf<D>::Constant(1e4);
   x.push_back(o); h.push_back(hlo);
   o[0] += 1.5 * hlo; x.push_back(o); h.push_back(hlo);
   o[0] += 1.2 * hlo; x.push_back(o); h.push_back(2 * hlo);
@@ -144,10 +144,10 @@ TEST_CASE("pairs: 3-D outlier far away (a cell count that overflows a long)", "[
   // once threw std::length_error from the wrapped (negative) total.
   std::mt19937 rng(4242);
   std::uniform_real_distribution<double> u(0.0, 0.01);
-  std::vector<Vec<3>> x;
+  std::vector<VecOf<3>> x;
   std::vector<double> h;
-  for (int k = 0; k < 200; ++k) { x.push_back(Vec<3>(u(rng), u(rng), u(rng))); h.push_back(1e-3); }
-  x.push_back(Vec<3>(1e4, 1e4, 1e4)); h.push_back(1e-3);
-  x.push_back(Vec<3>(1e4 + 1e-3, 1e4, 1e4)); h.push_back(1e-3);
+  for (int k = 0; k < 200; ++k) { x.push_back(VecOf<3>(u(rng), u(rng), u(rng))); h.push_back(1e-3); }
+  x.push_back(VecOf<3>(1e4, 1e4, 1e4)); h.push_back(1e-3);
+  x.push_back(VecOf<3>(1e4 + 1e-3, 1e4, 1e4)); h.push_back(1e-3);
   compare<3>(x, h, x.size());
 }

@@ -40,7 +40,7 @@ SceneSpec bare() {
   return s;
 }
 
-struct Effect {
+struct EffectCase {
   const char* name;
   std::function<void(SceneSpec&)> on;
   std::vector<std::string> passes, fields;
@@ -58,7 +58,7 @@ TEST_CASE("pipeline: a disabled effect has no pass and no field", "[pipeline]") 
     p.friction = friction;
     return p;
   };
-  const std::vector<Effect> effects = {
+  const std::vector<EffectCase> effects = {
       {"strength", elastic, {"strength[m]"}, {"S", "L", "eps_p"}},
       {"viscosity", [](SceneSpec& s) { s.viscosity.enabled = true; }, {}, {"a_av", "de_av", "mu_max", "alpha_av"}},
       {"correction",

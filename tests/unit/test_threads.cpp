@@ -18,7 +18,7 @@ using namespace sphlua;
 
 namespace {
 
-constexpr double kR = 5e-3, kDx = 0.25e-3;
+constexpr double kDiscRadius = 5e-3, kDiscDx = 0.25e-3;
 
 SceneSpec busy_scene() {
   SceneSpec s;
@@ -33,20 +33,20 @@ SceneSpec busy_scene() {
   s.xsph.enabled = true;
   s.contact = ContactMode::CompressionOnly;
   s.materials.push_back(sphlua::test::steel(0.6e9));
-  const Vec3 ca{-kR, 0, 0}, cb{kR, 1.3e-3, 0};  // surfaces 0.08 mm apart: contact at once
+  const Vec3 ca{-kDiscRadius, 0, 0}, cb{kDiscRadius, 1.3e-3, 0};  // surfaces 0.08 mm apart: contact at once
   BodySpec a;
   a.name = "left";
-  a.dx = kDx;
-  a.x = lattice_fill(*make_disc(ca, kR), 2, kDx);
+  a.dx = kDiscDx;
+  a.x = lattice_fill(*make_disc(ca, kDiscRadius), 2, kDiscDx);
   a.v.assign(a.x.size(), Vec3{200.0, 0, 0});
   BodySpec b = a;
   b.name = "right";
-  b.x = lattice_fill(*make_disc(cb, kR), 2, kDx, Vec3{cb[0] - kR + 0.31 * kDx, cb[1] - kR + 0.17 * kDx, 0});
+  b.x = lattice_fill(*make_disc(cb, kDiscRadius), 2, kDiscDx, Vec3{cb[0] - kDiscRadius + 0.31 * kDiscDx, cb[1] - kDiscRadius + 0.17 * kDiscDx, 0});
   b.v.assign(b.x.size(), Vec3{-200.0, -50.0, 0});
   s.bodies = {a, b};
   PlaneSpec wall;  // just below the discs: mirror ghosts take part
   wall.name = "wall";
-  wall.point = {0, -kR - 0.6 * kDx, 0};
+  wall.point = {0, -kDiscRadius - 0.6 * kDiscDx, 0};
   wall.normal = {0, 1, 0};
   s.planes = {wall};
   return s;
