@@ -74,6 +74,11 @@ target_precompile_headers(sphlua_engine PRIVATE ${SPHLUA_ENGINE_PCH})
 # fused multiply-adds at any level here). What runs per step is in the
 # object libraries below, at the build type's level.
 sphlua_optimise_lightly(sphlua_engine)
+# Eight of those files to a unit (CMake's unity build): the headers and
+# instantiations they share are compiled once per unit. Each file keeps
+# its own functions and constants in an anonymous namespace, so two files
+# of a unit must not give one the same name (a compile error says which).
+set_target_properties(sphlua_engine PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 # models/builtin.cpp instantiates the models' per-particle passes (the
 # equations of state and the strength models, every step) for the three
 # dimensions. Its precompiled header (the standard library and Eigen, at the
@@ -102,7 +107,8 @@ endforeach()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # (-O3: the library's other files build at -O1, above; this one is hot)
   set_source_files_properties(kernels/kernel_batch.cpp PROPERTIES
-    COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>;-fno-trapping-math" SKIP_PRECOMPILE_HEADERS ON)
+    COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>;-fno-trapping-math" SKIP_PRECOMPILE_HEADERS ON
+    SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 
 # The architecture rule "the engine knows nothing of Lua", enforced at configure time.

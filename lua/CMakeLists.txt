@@ -42,6 +42,8 @@ target_precompile_headers(sphlua_lua PRIVATE <lua.hpp> <fmt/format.h> <Eigen/Cor
 # time of a run is the engine's (its libraries build at the build type's
 # level) and the Lua interpreter's, so the layer builds at -O1.
 sphlua_optimise_lightly(sphlua_lua)
+# eight files to a unit, as the engine library's (engine/CMakeLists.txt)
+set_target_properties(sphlua_lua PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 # PUBLIC: the tests link only sphlua_lua and use the engine API, Lua and json.
 target_link_libraries(sphlua_lua
   PUBLIC sphlua_engine PkgConfig::LUA nlohmann_json::nlohmann_json

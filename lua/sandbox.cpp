@@ -49,14 +49,14 @@ int panic(lua_State* L) {
   std::abort();  // not reached
 }
 
-Sandbox& self(lua_State* L) { return *Sandbox::of(L); }  // only installed in sandboxed states
+Sandbox& sandbox_of(lua_State* L) { return *Sandbox::of(L); }  // only installed in sandboxed states
 
 // A standard function the sandbox removes. Upvalue 1: its name, 2: why.
 int refused(lua_State* L) {
   const char* name = lua_tostring(L, lua_upvalueindex(1));
   const char* why = lua_tostring(L, lua_upvalueindex(2));
   lua_pushfstring(L, "%s is not allowed (%s); a deck that needs it must run outside the sandbox", name, why);
-  raise(L, self(L), lua_tostring(L, -1));
+  raise(L, sandbox_of(L), lua_tostring(L, -1));
 }
 
 // __index of the placeholder `debug` table.
@@ -64,7 +64,7 @@ int refused_debug(lua_State* L) {
   lua_pushfstring(L, "debug.%s is not allowed (the debug library could lift the sandbox's bounds and reach any "
                      "value); a deck that needs it must run outside the sandbox",
                   luaL_tolstring(L, 2, nullptr));
-  raise(L, self(L), lua_tostring(L, -1));
+  raise(L, sandbox_of(L), lua_tostring(L, -1));
 }
 
 void refuse(lua_State* L, int table, const char* field, const char* name, const char* why) {
@@ -76,7 +76,7 @@ void refuse(lua_State* L, int table, const char* field, const char* name, const 
 
 // Raises unless `path` may be opened by `function` (for writing if `write`).
 void check_path(lua_State* L, const char* function, const char* path, bool write) {
-  Sandbox& s = self(L);
+  Sandbox& s = sandbox_of(L);
   bool ok = false;
   {
     const std::string why = s.refusal(function, path, write);
@@ -133,7 +133,7 @@ void wrap_path(lua_State* L, int table, const char* field, const char* name, Pat
 // load(chunk [, name [, mode [, env]]]) with mode "t" only. Upvalue 1: the original.
 int text_load(lua_State* L) {
   if (!lua_isnoneornil(L, 3) && std::strcmp(luaL_checkstring(L, 3), "t") != 0)
-    raise(L, self(L), lua_pushfstring(L, "load with mode '%s' is not allowed: binary chunks are refused, "
+    raise(L, sandbox_of(L), lua_pushfstring(L, "load with mode '%s' is not allowed: binary chunks are refused, "
                                          "only text (mode 't')", lua_tostring(L, 3)));
   if (lua_gettop(L) < 3) lua_settop(L, 3);  // an absent env (4) stays absent
   lua_pushliteral(L, "t");
@@ -152,7 +152,7 @@ void load_checked_file(lua_State* L, const char* function, const char* path) {
 }
 
 int checked_dofile(lua_State* L) {
-  if (lua_isnoneornil(L, 1)) raise(L, self(L), "dofile needs a file name (reading code from stdin is not allowed)");
+  if (lua_isnoneornil(L, 1)) raise(L, sandbox_of(L), "dofile needs a file name (reading code from stdin is not allowed)");
   const char* path = luaL_checkstring(L, 1);
   lua_settop(L, 1);
   load_checked_file(L, "dofile", path);
@@ -162,10 +162,10 @@ int checked_dofile(lua_State* L) {
 
 // loadfile(name [, mode [, env]]): returns the chunk, or nil and the message.
 int checked_loadfile(lua_State* L) {
-  if (lua_isnoneornil(L, 1)) raise(L, self(L), "loadfile needs a file name (reading code from stdin is not allowed)");
+  if (lua_isnoneornil(L, 1)) raise(L, sandbox_of(L), "loadfile needs a file name (reading code from stdin is not allowed)");
   const char* path = luaL_checkstring(L, 1);
   if (!lua_isnoneornil(L, 2) && std::strcmp(luaL_checkstring(L, 2), "t") != 0)
-    raise(L, self(L), "loadfile with a mode other than 't' is not allowed: binary chunks are refused");
+    raise(L, sandbox_of(L), "loadfile with a mode other than 't' is not allowed: binary chunks are refused");
   const bool has_env = !lua_isnone(L, 3);
   check_path(L, "loadfile", path, false);
   if (luaL_loadfilex(L, path, "t") != LUA_OK) {
@@ -192,7 +192,7 @@ int deck_require(lua_State* L) {
   {
     std::string base = name;
     std::replace(base.begin(), base.end(), '.', '/');
-    const fs::path dir = self(L).deck_dir();
+    const fs::path dir = sandbox_of(L).deck_dir();
     const std::string candidates[2] = {(dir / (base + ".lua")).string(), (dir / base / "init.lua").string()};
     for (const std::string& c : candidates) {
       std::error_code ec;
@@ -210,7 +210,7 @@ int deck_require(lua_State* L) {
       lua_pushlstring(L, m.data(), m.size());
     }
   }
-  if (!found) raise(L, self(L), lua_tostring(L, -1));
+  if (!found) raise(L, sandbox_of(L), lua_tostring(L, -1));
   const char* file = lua_tostring(L, 3);
   load_checked_file(L, "require", file);  // 4
   lua_pushvalue(L, 1);
@@ -231,7 +231,7 @@ int deck_require(lua_State* L) {
 // os.setlocale() only as a query: the locale is process-wide and would change
 // how the engine formats its output.
 int query_setlocale(lua_State* L) {
-  if (!lua_isnoneornil(L, 1)) raise(L, self(L), "os.setlocale may only query the locale (it is process-wide)");
+  if (!lua_isnoneornil(L, 1)) raise(L, sandbox_of(L), "os.setlocale may only query the locale (it is process-wide)");
   lua_pushvalue(L, lua_upvalueindex(1));
   lua_insert(L, 1);
   lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);

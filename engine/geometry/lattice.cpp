@@ -28,17 +28,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "geometry/lattice_bounds.hpp"
 #include "geometry/shape.hpp"
 
 namespace sphlua {
 namespace {
 
-constexpr double kTol = 1e-9;           // nudge in units of dx
-constexpr double kRelRoundoff = 1e-13;  // ~450 ulp: above the error of o + (k + 1/2) dx
-constexpr double kMaxSites = 4.0e9;     // refuse fills that would take minutes and many GB
-
-double nudged(double p, double dx) { return p + std::max(kTol * dx, kRelRoundoff * std::abs(p)); }
-
+using lattice_bounds::kMaxSites;
+using lattice_bounds::nudged;
 
 struct SiteRange {
   long k_lo[3] = {0, 0, 0};

@@ -7,17 +7,15 @@
 #include <string>
 
 #include "geometry/lattice.hpp"
+#include "geometry/lattice_bounds.hpp"
 #include "geometry/shape.hpp"
 
 namespace sphlua {
 namespace {
 
-constexpr double kTol = 1e-9;           // nudge in units of dx (as lattice.cpp)
-constexpr double kRelRoundoff = 1e-13;
-constexpr double kMaxSites = 4.0e9;
+using lattice_bounds::kMaxSites;
+using lattice_bounds::nudged;
 constexpr double kPi = 3.14159265358979323846;
-
-double nudged(double p, double dx) { return p + std::max(kTol * dx, kRelRoundoff * std::abs(p)); }
 
 // Spacing of the lattice frame's rows (cx along a row, cy between rows, cz
 // between layers) and the fractional offsets of row j in layer l.

@@ -12,7 +12,7 @@
 namespace sphlua {
 namespace {
 
-std::string num(double v) {
+std::string six_digits(double v) {
   char b[48];
   std::snprintf(b, sizeof b, "%.6g", v);
   return b;
@@ -63,40 +63,40 @@ InitialState resolve_state(const MaterialSpec& m, const StateKeys& k, const Stat
   const EosModel& eos = eos_of(m);
   InitialState s{m.rho0, 0.0};
   if (k.rho) {
-    if (!(std::isfinite(v.rho) && v.rho > 0)) throw InitialStateError("rho", "rho must be > 0, got " + num(v.rho));
+    if (!(std::isfinite(v.rho) && v.rho > 0)) throw InitialStateError("rho", "rho must be > 0, got " + six_digits(v.rho));
     s.rho = v.rho;
   }
   if (k.p) {
-    if (!std::isfinite(v.p)) throw InitialStateError("p", "p must be a finite number, got " + num(v.p));
+    if (!std::isfinite(v.p)) throw InitialStateError("p", "p must be a finite number, got " + six_digits(v.p));
     if (pressure_sets_density(eos)) {
       const auto rho = eos.density_for_pressure(m.eos.params, m.rho0, v.p);
       if (!rho || !(*rho > 0))
-        throw InitialStateError("p", "p = " + num(v.p) + " is below what the " + eos.title +
+        throw InitialStateError("p", "p = " + six_digits(v.p) + " is below what the " + eos.title +
                                          " EOS reaches at any density > 0 (its cut-off, zero density)");
       s.rho = *rho;
     }
   }
   if (condensed(eos) && !(s.rho >= 0.5 * m.rho0 && s.rho <= 2.0 * m.rho0))
     throw InitialStateError(k.rho ? "rho" : "p",
-                            "rho = " + num(s.rho) + (k.rho ? "" : " (from p = " + num(v.p) + ")") +
-                                " is more than a factor 2 from rho0 = " + num(m.rho0) +
+                            "rho = " + six_digits(s.rho) + (k.rho ? "" : " (from p = " + six_digits(v.p) + ")") +
+                                " is more than a factor 2 from rho0 = " + six_digits(m.rho0) +
                                 ": a condensed material starts near its reference density");
   if (k.e) {
-    if (!(std::isfinite(v.e) && v.e >= 0)) throw InitialStateError("e", "e must be >= 0, got " + num(v.e));
+    if (!(std::isfinite(v.e) && v.e >= 0)) throw InitialStateError("e", "e must be >= 0, got " + six_digits(v.e));
     s.e = v.e;
   } else if (k.T) {
     const Thermal t = *thermal_of(m);
     if (!(std::isfinite(v.T) && v.T >= t.T_room))
-      throw InitialStateError("T", "T = " + num(v.T) + " is below T_room = " + num(t.T_room) +
+      throw InitialStateError("T", "T = " + six_digits(v.T) + " is below T_room = " + six_digits(t.T_room) +
                                        " (the temperature at e = 0; e must be >= 0)");
     s.e = t.cv * (v.T - t.T_room);
   } else if (k.p && !pressure_sets_density(eos)) {
-    if (!condensed(eos) && !(v.p >= 0)) throw InitialStateError("p", "a gas has p >= 0, got " + num(v.p));
+    if (!condensed(eos) && !(v.p >= 0)) throw InitialStateError("p", "a gas has p >= 0, got " + six_digits(v.p));
     const double e = *eos.energy_for_pressure(m.eos.params, m.rho0, s.rho, v.p);
     if (!(e >= 0)) {
       const double cold = eos.value(m.eos.params, m.rho0, s.rho, 0.0).p;
-      throw InitialStateError("p", "p = " + num(v.p) + " is below the cold pressure " + num(cold) + " at rho = " +
-                                       num(s.rho) + ": e would be negative");
+      throw InitialStateError("p", "p = " + six_digits(v.p) + " is below the cold pressure " + six_digits(cold) + " at rho = " +
+                                       six_digits(s.rho) + ": e would be negative");
     }
     s.e = e;
   }
