@@ -18,8 +18,9 @@ sphlua_optimise_lightly(unit_tests)
 # Eight test files to a unit: the engine's headers, Catch2's templates and
 # the instantiations the files share are compiled once per unit instead of
 # once per file (about half the CPU time of the files compiled alone). A
-# test file keeps its helpers in an anonymous namespace, so two files of a
-# unit must not give one the same name (a compile error says which).
+# test file keeps its own functions and constants in an anonymous namespace,
+# so two files of a unit must not give one the same name (a compile error
+# says which).
 set_target_properties(unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" LABELS fast)
 # Catch2's single header and Eigen are most of each test file's compile
