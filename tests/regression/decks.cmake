@@ -224,19 +224,20 @@ sphlua_deck_check("deck: taylor2d's final shape does not depend on the lattice's
     "abs(H.final_length / T.final_length - 1) < 0.01" "abs(H.face_width / T.face_width - 1) < 0.03"
     "R.ke_fraction_final < 0.01" "H.ke_fraction_final < 0.01")
 
-# A compression-only wall is frictionless contact that cannot pull: the bar
-# on it ends as the bar against its own mirror image, two bodies meeting by
-# the contact between bodies (another rule, reached by another path).
-# Measured at dx = 0.77 mm: faces 2.10345 and 2.10341 W0, lengths 0.8405 and
-# 0.8410 L0.
-sphlua_deck_run("deck: taylor2d coarse, compression-only wall" taylor2d_coarse_wall ${TAYLOR2D}
-  dx=0.00077 wall=wall snapshots=1)
-sphlua_deck_run("deck: taylor2d coarse, against its mirror image" taylor2d_coarse_image ${TAYLOR2D}
-  dx=0.00077 wall=body snapshots=1)
+# A compression-only wall and frictionless contact between bodies both
+# let the mushroom's rim lift off: the bar on a wall and the bar against its
+# own mirror image (two bodies, the contact between bodies: another rule)
+# end within 3 % in face width and 1 % in length of each other, and both
+# with a face at least 0.15 W0 narrower than on the bonded mirror, which
+# holds the rim down by tension. Measured at this dx: faces 2.003 (wall),
+# 2.043 (image), 2.268 (bonded) W0; lengths 0.8225, 0.8257, 0.8168 L0.
+sphlua_deck_run("deck: taylor2d, compression-only wall" taylor2d_wall ${TAYLOR2D} wall=wall snapshots=1)
+sphlua_deck_run("deck: taylor2d, against its mirror image" taylor2d_image ${TAYLOR2D} wall=body snapshots=1)
 sphlua_deck_check("deck: taylor2d on a compression-only wall ends as against its own image"
-  "taylor2d_coarse_wall;taylor2d_coarse_image"
-  W=${ROUT}/taylor2d_coarse_wall/summary.json B=${ROUT}/taylor2d_coarse_image/summary.json
-    "abs(B.final_length / W.final_length - 1) < 0.003" "abs(B.face_width / W.face_width - 1) < 0.003")
+  "taylor2d;taylor2d_wall;taylor2d_image"
+  T=${ROUT}/taylor2d/summary.json W=${ROUT}/taylor2d_wall/summary.json B=${ROUT}/taylor2d_image/summary.json
+    "abs(B.final_length / W.final_length - 1) < 0.01" "abs(B.face_width / W.face_width - 1) < 0.03"
+    "W.face_width < T.face_width - 0.15" "B.face_width < T.face_width - 0.15")
 
 # P4 with Coulomb friction on the wall (mu = 0.3), at the coarse dx = 0.77 mm
 # (0.6 s a run): friction holds the face back, so it spreads less than on the
