@@ -7,17 +7,17 @@ using namespace sphlua;
 
 namespace {
 template <int D>
-double lattice_integral(double h, double dx) {
-  const int n = static_cast<int>(2.0 * h / dx) + 2;
+double lattice_integral(double h, double spacing) {
+  const int n = static_cast<int>(2.0 * h / spacing) + 2;
   double sum = 0;
   const int ny = D >= 2 ? n : 0, nz = D >= 3 ? n : 0;
   for (int i = -n; i <= n; ++i)
     for (int j = -ny; j <= ny; ++j)
       for (int k = -nz; k <= nz; ++k) {
-        const double r = dx * std::sqrt(double(i * i + j * j + k * k));
+        const double r = spacing * std::sqrt(double(i * i + j * j + k * k));
         sum += WendlandC2<D>::W(r, h);
       }
-  return sum * std::pow(dx, D);
+  return sum * std::pow(spacing, D);
 }
 }  // namespace
 
